@@ -5,7 +5,12 @@
 //!   to them (the Micro-RoSA-2 line fit, weighted Kabsch/Umeyama), with covariances.
 //! - [`marker`]: single-marker pose by IPPE with both planar solutions, general PnP for boards,
 //!   pose covariance from corner noise.
+//! - [`pnp`]: general PnP for boards and other rigid targets, planar or not, from 4 or more
+//!   points: EPnP (and IPPE for planar targets) refined by Levenberg-Marquardt on the pixel
+//!   reprojection error through the full camera model, with the pose covariance from the
+//!   corner noise (parity with OpenCV 5.1's `solvePnP` in `tests/pnp_golden.rs`).
 #![deny(missing_docs)]
 
 pub mod constellation;
 pub mod marker;
+pub mod pnp;

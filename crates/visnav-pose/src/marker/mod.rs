@@ -39,7 +39,7 @@
 //! # }
 //! ```
 
-mod ippe;
+pub(crate) mod ippe;
 
 use nalgebra::{
     Isometry3, Matrix3, Matrix6, Point2, Point3, Rotation3, SMatrix, SVector, Translation3,
