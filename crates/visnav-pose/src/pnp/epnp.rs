@@ -15,7 +15,8 @@
 //! - `N = 4` (general) and `N = 3` (planar) have more products than constraints; as in the
 //!   paper's reference implementation, only the products `beta_1 beta_a` are kept to start;
 //!
-//! and every start is polished by Gauss-Newton on the distance constraints (section 3.5). The
+//! and every start is polished by Gauss-Newton on the distance constraints over all four
+//! (planar: three) betas (section 3.5; a start for `N` has its other betas at zero). The
 //! camera frame follows from the camera coordinates of the points by absolute orientation
 //! (Kabsch/Umeyama without scale); the solution with the lowest reprojection error in
 //! normalised coordinates wins.
@@ -150,8 +151,10 @@ pub(crate) fn solve(
         let Some(mut betas) = linearised(&d, &rho, nb, planar) else {
             continue;
         };
-        gauss_newton(&d, &rho, &mut betas, nb);
-        let Some((pose, sse)) = pose_from_betas(&v, &betas, nb, k, &alphas, &model, object, image)
+        // Gauss-Newton over all the betas the control points allow, from each start.
+        gauss_newton(&d, &rho, &mut betas, max_n);
+        let Some((pose, sse)) =
+            pose_from_betas(&v, &betas, max_n, k, &alphas, &model, object, image)
         else {
             continue;
         };
