@@ -260,7 +260,8 @@ fn gauss_newton(d: &[[Vector3<f64>; 4]], rho: &[f64], betas: &mut Vector4<f64>, 
         };
         let nb_new = *betas + step;
         let (c2, j2, f2) = cost_and_normal(&nb_new);
-        if !(c2 < cost) {
+        // Stop unless the cost falls (a NaN cost stops too).
+        if c2.partial_cmp(&cost) != Some(std::cmp::Ordering::Less) {
             return;
         }
         let small = step.norm() <= 1e-15 * betas.norm();

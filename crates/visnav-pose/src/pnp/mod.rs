@@ -302,7 +302,7 @@ fn prepare(
         why: "object points' principal axes",
     })?;
     let v = frame.variances;
-    if !(v.x > 0.0) || v.y <= COLLINEAR_RATIO * v.x {
+    if v.x.is_nan() || v.x <= 0.0 || v.y <= COLLINEAR_RATIO * v.x {
         return Err(PnpError::Degenerate {
             why: "object points are collinear or coincident",
         });
@@ -320,7 +320,7 @@ fn prepare(
     });
     let ev = scatter.symmetric_eigenvalues();
     let (lo, hi) = (ev.min(), ev.max());
-    if !(hi > 0.0) || lo <= COLLINEAR_RATIO * hi {
+    if hi.is_nan() || hi <= 0.0 || lo <= COLLINEAR_RATIO * hi {
         return Err(PnpError::Degenerate {
             why: "image points are collinear or coincident",
         });
@@ -460,16 +460,16 @@ pub fn refine_pnp(
 fn starts(prep: &Prepared, planar: bool) -> Vec<(Matrix3<f64>, Vector3<f64>, PnpStart)> {
     let mut out = Vec::with_capacity(4);
     let v = prep.frame.variances;
-    if v.z >= GENERAL_MIN_RATIO * v.x {
-        if let Some(p) = epnp::solve(&prep.frame, &prep.object, &prep.normalised, false) {
-            out.push((
-                p.rotation,
-                p.translation,
-                PnpStart::Epnp {
-                    null_space_dim: p.null_space_dim,
-                },
-            ));
-        }
+    if v.z >= GENERAL_MIN_RATIO * v.x
+        && let Some(p) = epnp::solve(&prep.frame, &prep.object, &prep.normalised, false)
+    {
+        out.push((
+            p.rotation,
+            p.translation,
+            PnpStart::Epnp {
+                null_space_dim: p.null_space_dim,
+            },
+        ));
     }
     if planar {
         if let Some(p) = epnp::solve(&prep.frame, &prep.object, &prep.normalised, true) {

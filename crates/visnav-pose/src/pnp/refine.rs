@@ -136,12 +136,11 @@ pub(crate) fn levenberg_marquardt(
     }
     // Report the rotation vector with |rvec| <= pi (OpenCV's `Rodrigues` form); the normal
     // equations are re-formed there, since they depend on where the rotation is parametrised.
-    if rvec.norm() > std::f64::consts::PI {
-        if let Ok(r2) = rvec_from_matrix(&matrix_from_rvec(&rvec)) {
-            if let Some(l2) = linearise(camera, object, image_px, &r2, &t) {
-                (rvec, lin) = (r2, l2);
-            }
-        }
+    if rvec.norm() > std::f64::consts::PI
+        && let Ok(r2) = rvec_from_matrix(&matrix_from_rvec(&rvec))
+        && let Some(l2) = linearise(camera, object, image_px, &r2, &t)
+    {
+        (rvec, lin) = (r2, l2);
     }
     Some(Refined {
         rvec,
