@@ -8,8 +8,10 @@
 //! foreign packet is rejected with a typed [`DecodeError`], counted in a [`DecodeStats`], and
 //! never panics the receiver or makes it allocate more than the packet's own size.
 //!
-//! With the `zenoh` feature, [`transport`] carries the packets over Eclipse Zenoh. Node
-//! lifecycle comes later and builds on this; recording is `visnav_io::recording`.
+//! [`node`] is the node lifecycle (start, handle, stop, on an injected clock), the runtime that
+//! drives nodes and routes their messages, node recordings (MCAP, through
+//! `visnav_io::recording`) and their replay. With the `zenoh` feature, [`transport`] carries the
+//! packets over Eclipse Zenoh between processes and machines.
 //!
 //! Principal types:
 //! - [`Message`], over [`GoalDesignation`], [`Path`], [`PoseFix`], [`Odometry`],
@@ -63,6 +65,7 @@ mod check;
 pub mod codec;
 pub mod crc32;
 pub mod messages;
+pub mod node;
 mod stats;
 #[cfg(feature = "zenoh")]
 pub mod transport;

@@ -118,6 +118,12 @@ impl BusConfig {
             },
         )
         .map_err(zerr)?;
+        // Peers only talk to the endpoints they are given: with gossip, a peer that learnt of
+        // another through a third would connect to it directly, around a proxy or partition.
+        if !self.multicast_scouting {
+            c.insert_json5("scouting/gossip/enabled", "false")
+                .map_err(zerr)?;
+        }
         Ok(c)
     }
 }
@@ -253,6 +259,15 @@ impl BusSubscriber {
     /// The next valid message within `timeout`, or `None`. Malformed packets are counted in
     /// [`Self::stats`] and skipped; gaps in a sender's sequence are counted in [`Self::missed`].
     pub fn recv_timeout(&mut self, timeout: Duration) -> Result<Option<Envelope>, BusError> {
+        Ok(self.recv_keyed_timeout(timeout)?.map(|(_, e)| e))
+    }
+
+    /// As [`Self::recv_timeout`], with the key the message came on (a subscriber on a key
+    /// expression receives several keys).
+    pub fn recv_keyed_timeout(
+        &mut self,
+        timeout: Duration,
+    ) -> Result<Option<(String, Envelope)>, BusError> {
         let deadline = std::time::Instant::now() + timeout;
         loop {
             let left = deadline.saturating_duration_since(std::time::Instant::now());
@@ -275,7 +290,7 @@ impl BusSubscriber {
                     }
                     self.next_sequence
                         .insert(envelope.sender, envelope.sequence.wrapping_add(1));
-                    return Ok(Some(envelope));
+                    return Ok(Some((sample.key_expr().as_str().to_owned(), envelope)));
                 }
                 // Counted by `stats`; a bad packet is not the caller's problem.
                 Err(_) => {
@@ -300,5 +315,110 @@ impl BusSubscriber {
     /// Senders seen to restart (their sequence numbers went back).
     pub fn restarts(&self) -> u64 {
         self.restarts
+    }
+}
+
+/// The runtime's [`Transport`](crate::node::Transport) over a [`Bus`]: one publisher per topic,
+/// one ring subscriber per key expression, the process's own packets filtered out.
+#[derive(Debug)]
+pub struct ZenohTransport {
+    bus: Bus,
+    capacity: usize,
+    publishers: HashMap<String, BusPublisher>,
+    subscribers: Vec<BusSubscriber>,
+}
+
+/// Counters over all of a [`ZenohTransport`]'s subscribers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct TransportStats {
+    /// Packets accepted.
+    pub accepted: u64,
+    /// Packets rejected (malformed, foreign, corrupt).
+    pub rejected: u64,
+    /// Packets known lost (sequence gaps: ring overflow, network).
+    pub missed: u64,
+    /// Senders seen to restart.
+    pub restarts: u64,
+}
+
+impl ZenohTransport {
+    /// A transport on `bus` whose subscribers each keep at most `capacity` packets.
+    pub fn new(bus: Bus, capacity: usize) -> Self {
+        Self {
+            bus,
+            capacity,
+            publishers: HashMap::new(),
+            subscribers: Vec::new(),
+        }
+    }
+
+    /// The counters so far.
+    pub fn stats(&self) -> TransportStats {
+        let mut t = TransportStats::default();
+        for s in &self.subscribers {
+            t.accepted += s.stats().accepted;
+            t.rejected += s.stats().rejected();
+            t.missed += s.missed();
+            t.restarts += s.restarts();
+        }
+        t
+    }
+}
+
+fn terr(e: BusError) -> crate::node::TransportError {
+    crate::node::TransportError(e.to_string())
+}
+
+impl crate::node::Transport for ZenohTransport {
+    fn local_id(&self) -> NodeId {
+        self.bus.node()
+    }
+
+    fn subscribe(&mut self, key_expr: &str) -> Result<(), crate::node::TransportError> {
+        let s = self.bus.subscriber(key_expr, self.capacity).map_err(terr)?;
+        self.subscribers.push(s);
+        Ok(())
+    }
+
+    fn publish(
+        &mut self,
+        topic: &str,
+        message: &Message,
+    ) -> Result<(), crate::node::TransportError> {
+        if !self.publishers.contains_key(topic) {
+            let p = self.bus.publisher(topic).map_err(terr)?;
+            self.publishers.insert(topic.to_owned(), p);
+        }
+        match self.publishers.get_mut(topic) {
+            Some(p) => p.send(message).map(|_| ()).map_err(terr),
+            None => Ok(()),
+        }
+    }
+
+    fn poll(
+        &mut self,
+        timeout: Duration,
+        into: &mut Vec<crate::node::Input>,
+    ) -> Result<(), crate::node::TransportError> {
+        let deadline = std::time::Instant::now() + timeout;
+        let me = self.bus.node();
+        loop {
+            let before = into.len();
+            for s in &mut self.subscribers {
+                while let Some((topic, e)) = s.recv_keyed_timeout(Duration::ZERO).map_err(terr)? {
+                    if e.sender != me {
+                        into.push(crate::node::Input::Message {
+                            topic,
+                            sender: e.sender,
+                            message: e.message,
+                        });
+                    }
+                }
+            }
+            if into.len() > before || std::time::Instant::now() >= deadline {
+                return Ok(());
+            }
+            std::thread::sleep(Duration::from_millis(1).min(timeout));
+        }
     }
 }

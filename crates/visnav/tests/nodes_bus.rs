@@ -61,10 +61,10 @@ fn rover_stops_within_a_second_of_the_last_fix_and_resumes_after_the_lander_rest
     .unwrap();
     let mut node = RoverNode::new(
         Vector3::new(start.x_m, start.y_m, start.heading),
-        path,
         sim.world_from_left(),
     )
     .unwrap();
+    node.set_path(0, path);
 
     let mut rng = SimRng::new(9);
     let dt = 0.1;

@@ -54,6 +54,54 @@ fn lander() -> Result<Map<String, Value>> {
     Ok(m)
 }
 
+/// The lander mission as nodes: ground plans, lander fixes, rover drives, in one process.
+fn traverse(record: Option<&std::path::Path>) -> Result<Map<String, Value>> {
+    use visnav::missions::traverse::{RecordTo, TraverseScenario, run_in_process};
+    let scenario = TraverseScenario::default();
+    let bar = indicatif::ProgressBar::new(scenario.duration_s as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "lander: traverse as nodes [{bar:30}] {pos}/{len} simulated s",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let record = RecordTo {
+        dir: record.map(|p| p.to_path_buf()),
+    };
+    let (r, _) = run_in_process(&scenario, &record, |t| bar.set_position(t as u64))?;
+    bar.finish_and_clear();
+    Ok(traverse_figures(&r))
+}
+
+fn traverse_figures(r: &visnav::missions::traverse::TraverseResult) -> Map<String, Value> {
+    let mut m = Map::new();
+    m.insert("arrived".into(), json!(r.arrived));
+    m.insert(
+        "final_distance_to_goal_m".into(),
+        json!(round3(r.final_distance_to_goal_m)),
+    );
+    m.insert(
+        "time_to_goal_s".into(),
+        json!(r.time_to_goal_s.map(|t| round2(t))),
+    );
+    m.insert("fix_error_rms_mm".into(), json!(round2(r.fix_error_rms_mm)));
+    m.insert(
+        "min_hazard_clearance_m".into(),
+        json!(round3(r.min_hazard_clearance_m)),
+    );
+    m.insert(
+        "max_cross_track_m".into(),
+        json!(round3(r.max_cross_track_m)),
+    );
+    m.insert("safe_mode_entries".into(), json!(r.safe_mode_entries));
+    m.insert("traverse_fixes".into(), json!(r.fixes));
+    m
+}
+
+fn round3(v: f64) -> f64 {
+    (v * 1000.0).round() / 1000.0
+}
+
 fn round2(v: f64) -> f64 {
     (v * 100.0).round() / 100.0
 }
@@ -63,7 +111,11 @@ fn missions() -> Result<Vec<MissionRow>> {
         MissionRow {
             name: "lander",
             published: "4 cm accuracy, 2 cm precision at 7.5 m (Micro-RoSA-2)",
-            measured: Some(lander()?),
+            measured: Some({
+                let mut m = lander()?;
+                m.extend(traverse(None)?);
+                m
+            }),
         },
         MissionRow {
             name: "dock",

@@ -3,3 +3,4 @@
 
 pub mod lander;
 pub mod plot;
+pub mod traverse;

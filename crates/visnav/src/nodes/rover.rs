@@ -2,37 +2,50 @@
 //! odometry (`visnav_control::ekf`), and stops and reports (safe mode) when fixes are stale or
 //! it leaves the path's off-track margin (`visnav_control::supervisor`).
 
+use super::topics;
 use nalgebra::{Isometry3, Matrix2, Matrix3, Point3, Vector2, Vector3};
-use visnav_bus::{Actuation, ActuatorCommand, Orientation, PoseFix};
+use visnav_bus::node::{Input, Node, NodeError, Output};
+use visnav_bus::{
+    Actuation, ActuatorCommand, Health, HealthReason, Message, NodeId, NodeState, Odometry,
+    Orientation, Path, PoseFix, Telemetry, TelemetryValue,
+};
 use visnav_control::ekf::{EkfConfig, GroundFix, RoverEkf};
 use visnav_control::path::GroundPath;
 use visnav_control::supervisor::{Mode, Supervisor, SupervisorConfig};
 
 /// How long a drive command holds before the rover stops on its own, ns.
 pub const COMMAND_LIFETIME_NS: u64 = 200_000_000;
+/// The rover controller's period, ns (10 Hz).
+pub const ROVER_PERIOD_NS: u64 = 100_000_000;
+/// How often nodes report their health, ns.
+pub const HEALTH_PERIOD_NS: u64 = 1_000_000_000;
+/// The rover node's id on the bus.
+pub const ROVER_ID: NodeId = NodeId(3);
 
 /// The rover node.
 #[derive(Debug)]
 pub struct RoverNode {
     ekf: RoverEkf,
     supervisor: Supervisor,
-    path: GroundPath,
+    path: Option<(u32, GroundPath)>,
     world_from_left: Isometry3<f64>,
     speed_m_s: f64,
     /// Fixes refused (outside the gate or invalid).
     pub fixes_refused: u64,
     /// Fixes used.
     pub fixes_used: u64,
+    last_odometry: Option<(f64, f64)>,
+    last_health_ns: Option<u64>,
+    last_reported: Option<(NodeState, HealthReason)>,
+    sent: u64,
+    received: u64,
+    refused_messages: u64,
 }
 
 impl RoverNode {
-    /// A rover starting at `[x, y, heading]` (world frame) on `path`; fixes arrive in the
-    /// lander's left camera frame, mounted at `world_from_left`.
-    pub fn new(
-        start: Vector3<f64>,
-        path: GroundPath,
-        world_from_left: Isometry3<f64>,
-    ) -> anyhow::Result<Self> {
+    /// A rover starting at `[x, y, heading]` (world frame), waiting for its path; fixes arrive
+    /// in the lander's left camera frame, mounted at `world_from_left`.
+    pub fn new(start: Vector3<f64>, world_from_left: Isometry3<f64>) -> anyhow::Result<Self> {
         Ok(Self {
             ekf: RoverEkf::new(
                 EkfConfig::default(),
@@ -40,12 +53,63 @@ impl RoverNode {
                 Matrix3::from_diagonal(&Vector3::new(0.05, 0.05, 0.05)),
             )?,
             supervisor: Supervisor::new(SupervisorConfig::default()),
-            path,
+            path: None,
             world_from_left,
             speed_m_s: 0.15,
             fixes_refused: 0,
             fixes_used: 0,
+            last_odometry: None,
+            last_health_ns: None,
+            last_reported: None,
+            sent: 0,
+            received: 0,
+            refused_messages: 0,
         })
+    }
+
+    /// Follow `path` from now on (`path_id` 0 in tests; ground control numbers its paths).
+    pub fn set_path(&mut self, path_id: u32, path: GroundPath) {
+        self.path = Some((path_id, path));
+    }
+
+    /// A path from ground control: a new one replaces the current one; the same one again (the
+    /// ground repeats its plan for nodes that restart) changes nothing.
+    pub fn on_path(&mut self, path: &Path) -> anyhow::Result<()> {
+        if self
+            .path
+            .as_ref()
+            .is_some_and(|(id, _)| *id == path.path_id)
+        {
+            return Ok(());
+        }
+        let waypoints = path
+            .waypoints
+            .iter()
+            .map(|w| Vector2::new(w.position_m[0], w.position_m[1]))
+            .collect();
+        let ground = GroundPath::new(waypoints, path.off_track_margin_m)?;
+        tracing::info!(
+            "rover: following path {} ({} waypoints)",
+            path.path_id,
+            path.waypoints.len()
+        );
+        self.set_path(path.path_id, ground);
+        Ok(())
+    }
+
+    /// Wheel odometry as the vehicle reports it: the change since the last report is fed to
+    /// the filter (the distance counts both ways; the speed's sign says which).
+    pub fn on_odometry_message(&mut self, odometry: &Odometry) {
+        let now = (odometry.distance_m, odometry.yaw_in_odometry);
+        if let Some((d0, y0)) = self.last_odometry {
+            let sign = if odometry.forward_speed_m_per_s < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
+            self.on_odometry(sign * (now.0 - d0), now.1 - y0);
+        }
+        self.last_odometry = Some(now);
     }
 
     /// The estimate `[x, y, heading]`.
@@ -105,13 +169,20 @@ impl RoverNode {
     /// The command for `now_ns`: drive toward the path (pure pursuit on the estimate), or stop.
     pub fn step(&mut self, now_ns: u64) -> ActuatorCommand {
         let est = self.ekf.state();
-        let at = self.path.locate(est.xy());
+        let Some((_, path)) = self.path.as_ref() else {
+            return ActuatorCommand {
+                issued_ns: now_ns,
+                expires_ns: now_ns + COMMAND_LIFETIME_NS,
+                actuation: Actuation::Stop,
+            };
+        };
+        let at = path.locate(est.xy());
         let mode = self
             .supervisor
-            .evaluate(now_ns, at.cross_track_m, self.path.off_track_margin_m);
+            .evaluate(now_ns, at.cross_track_m, path.off_track_margin_m);
         let actuation = match mode {
             Mode::Drive if at.remaining_m > 0.05 => {
-                let w = self.path.waypoints();
+                let w = path.waypoints();
                 let seg = w[(at.segment + 1).min(w.len() - 1)] - w[at.segment];
                 let ahead =
                     est.xy() + seg.try_normalize(1e-12).unwrap_or_else(Vector2::zeros) * 0.3;
@@ -131,5 +202,168 @@ impl RoverNode {
             expires_ns: now_ns + COMMAND_LIFETIME_NS,
             actuation,
         }
+    }
+}
+
+impl RoverNode {
+    /// The state and reason to report.
+    fn health_state(&self) -> (NodeState, HealthReason, String) {
+        use visnav_control::supervisor::SafeReason;
+        match (&self.path, self.supervisor.mode()) {
+            (None, _) => (
+                NodeState::Starting,
+                HealthReason::Nominal,
+                "waiting for a path".into(),
+            ),
+            (Some(_), Mode::Drive) => (NodeState::Running, HealthReason::Nominal, String::new()),
+            (Some(_), Mode::Safe(SafeReason::NoFix)) => (
+                NodeState::SafeMode,
+                HealthReason::StaleFix,
+                "no fix yet".into(),
+            ),
+            (Some(_), Mode::Safe(SafeReason::StaleFix { age_ns })) => (
+                NodeState::SafeMode,
+                HealthReason::StaleFix,
+                format!("last fix {:.2} s old", age_ns as f64 * 1e-9),
+            ),
+            (Some(_), Mode::Safe(SafeReason::OffTrack { cross_track_m })) => (
+                NodeState::SafeMode,
+                HealthReason::OffTrack,
+                format!("{cross_track_m:.2} m off the path"),
+            ),
+        }
+    }
+
+    fn telemetry(&self, now_ns: u64, command: &ActuatorCommand) -> Telemetry {
+        let est = self.ekf.state();
+        let (cross, remaining) = self.path.as_ref().map_or((f64::NAN, f64::NAN), |(_, p)| {
+            let at = p.locate(est.xy());
+            (at.cross_track_m, at.remaining_m)
+        });
+        let (v, w) = match command.actuation {
+            Actuation::Drive {
+                forward_m_per_s,
+                yaw_rate_rad_per_s,
+            } => (forward_m_per_s, yaw_rate_rad_per_s),
+            _ => (0.0, 0.0),
+        };
+        let value = |name: &str, value: f64| TelemetryValue {
+            name: name.to_owned(),
+            value: if value.is_finite() { value } else { -1.0 },
+        };
+        Telemetry {
+            time_ns: now_ns,
+            values: vec![
+                value("estimate_x_m", est.x),
+                value("estimate_y_m", est.y),
+                value("estimate_heading_rad", est.z),
+                value("safe_mode", f64::from(u8::from(self.mode() != Mode::Drive))),
+                value("cross_track_m", cross),
+                value("remaining_m", remaining),
+                value("command_forward_m_per_s", v),
+                value("command_yaw_rate_rad_per_s", w),
+                value("fixes_used", self.fixes_used as f64),
+                value("fixes_refused", self.fixes_refused as f64),
+            ],
+        }
+    }
+}
+
+impl Node for RoverNode {
+    fn name(&self) -> &str {
+        "rover"
+    }
+
+    fn id(&self) -> NodeId {
+        ROVER_ID
+    }
+
+    fn subscriptions(&self) -> Vec<String> {
+        vec![
+            topics::FIX.into(),
+            topics::PATH.into(),
+            topics::ODOMETRY.into(),
+        ]
+    }
+
+    fn tick_period_ns(&self) -> u64 {
+        ROVER_PERIOD_NS
+    }
+
+    fn handle(
+        &mut self,
+        now_ns: u64,
+        input: &Input,
+        out: &mut Vec<Output>,
+    ) -> Result<(), NodeError> {
+        match input {
+            Input::Message { message, .. } => {
+                self.received += 1;
+                match message {
+                    Message::PoseFix(fix) => self.on_fix(fix),
+                    Message::Odometry(o) => self.on_odometry_message(o),
+                    Message::Path(p) => {
+                        if let Err(e) = self.on_path(p) {
+                            self.refused_messages += 1;
+                            return Err(NodeError::new("rover", format!("path refused: {e}")));
+                        }
+                    }
+                    _ => self.refused_messages += 1,
+                }
+                Ok(())
+            }
+            Input::Tick => {
+                let command = self.step(now_ns);
+                let telemetry = self.telemetry(now_ns, &command);
+                out.push(Output::new(
+                    topics::COMMAND,
+                    Message::ActuatorCommand(command),
+                ));
+                out.push(Output::new(
+                    topics::TELEMETRY,
+                    Message::Telemetry(telemetry),
+                ));
+                let (state, reason, detail) = self.health_state();
+                let changed = self.last_reported != Some((state, reason));
+                if changed
+                    || self
+                        .last_health_ns
+                        .is_none_or(|t| now_ns.saturating_sub(t) >= HEALTH_PERIOD_NS)
+                {
+                    if changed {
+                        tracing::info!("rover: {state:?} ({reason:?}) {detail}");
+                    }
+                    self.last_health_ns = Some(now_ns);
+                    self.last_reported = Some((state, reason));
+                    out.push(Output::new(
+                        topics::ROVER_HEALTH,
+                        Message::Health(Health {
+                            time_ns: now_ns,
+                            state,
+                            reason,
+                            packets_sent: self.sent,
+                            packets_received: self.received,
+                            packets_dropped: 0,
+                            packets_rejected: self.refused_messages,
+                            detail,
+                        }),
+                    ));
+                }
+                self.sent += out.len() as u64;
+                Ok(())
+            }
+        }
+    }
+
+    fn stop(&mut self, now_ns: u64, out: &mut Vec<Output>) -> Result<(), NodeError> {
+        out.push(Output::new(
+            topics::COMMAND,
+            Message::ActuatorCommand(ActuatorCommand {
+                issued_ns: now_ns,
+                expires_ns: now_ns,
+                actuation: Actuation::Stop,
+            }),
+        ));
+        Ok(())
     }
 }
