@@ -201,7 +201,13 @@ fn linearised(
         }
     }
     let rhs = DVector::from_column_slice(rho);
-    let x = l.svd(true, true).solve(&rhs, 1e-14).ok()?;
+    // Normal equations by Cholesky (a few times cheaper than the SVD at these sizes); the SVD's
+    // minimum-norm solution where they are singular.
+    let lt = l.transpose();
+    let x = match (&lt * &l).cholesky() {
+        Some(c) => c.solve(&(&lt * &rhs)),
+        None => l.svd(true, true).solve(&rhs, 1e-14).ok()?,
+    };
     let b11 = x[0];
     let beta1 = b11.abs().sqrt();
     if !(beta1.is_finite() && beta1 > 0.0) {

@@ -355,7 +355,17 @@ pub fn solve_pnp(
     let planar = is_planar(&prep.frame, config);
     let starts = starts(&prep, planar);
     let mut best: Option<PnpSolution> = None;
+    let mut minima: Vec<(UnitQuaternion<f64>, Vector3<f64>)> = Vec::with_capacity(starts.len());
     for (r, t, start) in starts {
+        // A start already close to a minimum found from an earlier start would only find it
+        // again (within 1e-3 rad and 1e-3 of the range).
+        let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r));
+        if minima
+            .iter()
+            .any(|(qm, tm)| qm.angle_to(&q) < 1e-3 && (tm - t).norm() < 1e-3 * tm.norm())
+        {
+            continue;
+        }
         let Ok(rvec) = rvec_from_matrix(&r) else {
             continue;
         };
@@ -370,6 +380,7 @@ pub fn solve_pnp(
             continue;
         };
         let sol = solution(&refined, start, planar, prep.object.len());
+        minima.push((sol.camera_from_object.rotation, sol.tvec));
         if best.as_ref().is_none_or(|b| sol.rms_px < b.rms_px) {
             best = Some(sol);
         }

@@ -116,7 +116,7 @@ pub(crate) fn levenberg_marquardt(
         let nt = t + step.fixed_rows::<3>(3);
         match linearise(camera, object, image_px, &nr, &nt) {
             Some(l2) if l2.sse <= lin.sse => {
-                let flat = lin.sse - l2.sse <= 1e-14 * lin.sse;
+                let flat = lin.sse - l2.sse <= 1e-10 * lin.sse;
                 (rvec, t, lin) = (nr, nt, l2);
                 lambda = (lambda * 0.1).max(1e-12);
                 if tiny || flat {
