@@ -41,6 +41,10 @@ enum Command {
     /// The lander mission: the Micro-RoSA-2 experiment on the simulator.
     #[command(subcommand)]
     Lander(cmd::lander::Command),
+    /// Run one of the lander mission's nodes (ground, lander, rover) as a process over Zenoh.
+    Node(cmd::node::Args),
+    /// Feed a node recording (MCAP) back through its node and check it sends the same.
+    Replay(cmd::replay::Args),
     /// The simulator: render a scenario's camera images with exact ground truth.
     #[command(subcommand)]
     Sim(cmd::sim::Command),
@@ -69,6 +73,8 @@ fn run(cli: Cli) -> Result<()> {
         Command::Sim(command) => cmd::sim::run(command),
         Command::Lander(command) => cmd::lander::run(command),
         Command::Localize(command) => cmd::localize::run(command),
+        Command::Node(args) => cmd::node::run(&args),
+        Command::Replay(args) => cmd::replay::run(&args),
     }
 }
 

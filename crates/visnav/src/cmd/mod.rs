@@ -6,5 +6,7 @@ pub mod detect;
 pub mod lander;
 pub mod localize;
 pub mod marker;
+pub mod node;
+pub mod replay;
 pub mod sim;
 pub mod stereo;

@@ -1,0 +1,84 @@
+//! The lander mission as nodes in one process: the traverse reaches the site around the rocks,
+//! the same scenario twice gives byte-identical recordings, and `visnav replay` feeds each
+//! node's recording back through the node and gets the same outputs.
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "test helpers")]
+
+use std::process::Command;
+use visnav::missions::traverse::{RecordTo, TraverseScenario, run_in_process};
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("visnav-traverse-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+#[test]
+fn traverse_reaches_the_site_recordings_are_deterministic_and_replay_identically() {
+    let scenario = TraverseScenario {
+        duration_s: 40.0,
+        ..Default::default()
+    };
+    let (a, b) = (scratch("a"), scratch("b"));
+    let (r, plan) = run_in_process(&scenario, &RecordTo { dir: Some(a.clone()) }, |_| {}).unwrap();
+    // The figures that matter: it got there, never touched a rock, stayed on the path, and the
+    // lander's fixes were as good as its calibration allows (lander evaluate: up to 48 mm).
+    assert!(r.arrived, "{r:?}");
+    assert!(r.final_distance_to_goal_m < 0.1, "{}", r.final_distance_to_goal_m);
+    assert!(
+        r.min_hazard_clearance_m > 0.2,
+        "came within {} m of a rock",
+        r.min_hazard_clearance_m
+    );
+    assert!(r.max_cross_track_m < scenario.off_track_margin_m, "{}", r.max_cross_track_m);
+    assert!(r.fixes >= 70, "{} fixes", r.fixes);
+    assert!(r.fix_error_rms_mm < 50.0, "{} mm", r.fix_error_rms_mm);
+    assert_eq!(r.safe_mode_entries, 0);
+    assert!(plan.plan.waypoints.len() >= 3);
+
+    // Determinism: the same scenario again writes the same bytes.
+    run_in_process(&scenario, &RecordTo { dir: Some(b.clone()) }, |_| {}).unwrap();
+    for node in ["ground", "vehicle", "lander", "rover"] {
+        let (fa, fb) = (a.join(format!("{node}.mcap")), b.join(format!("{node}.mcap")));
+        let (x, y) = (std::fs::read(&fa).unwrap(), std::fs::read(&fb).unwrap());
+        assert!(x.len() > 1000, "{node}: {} bytes", x.len());
+        assert!(x == y, "{node}: the two runs' recordings differ");
+    }
+
+    // Replay through the CLI: each node sends exactly what it recorded.
+    for node in ["ground", "vehicle", "lander", "rover"] {
+        let out = Command::new(env!("CARGO_BIN_EXE_visnav"))
+            .arg("replay")
+            .arg(a.join(format!("{node}.mcap")))
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{node}: {stdout} {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+        assert_eq!(v["identical"], true, "{node}: {v}");
+        assert!(v["recorded_outputs"].as_u64().unwrap() > 10, "{node}: {v}");
+        assert_eq!(v["recorded_outputs"], v["replayed_outputs"]);
+    }
+    let _ = std::fs::remove_dir_all(&a);
+    let _ = std::fs::remove_dir_all(&b);
+}
+
+#[test]
+fn replay_of_a_corrupt_recording_is_a_clear_error() {
+    let d = scratch("corrupt");
+    std::fs::create_dir_all(&d).unwrap();
+    let f = d.join("rover.mcap");
+    std::fs::write(&f, b"not an mcap file at all").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_visnav"))
+        .arg("replay")
+        .arg(&f)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("not an MCAP file"), "{err}");
+    let _ = std::fs::remove_dir_all(&d);
+}
