@@ -3,7 +3,7 @@
 //! - [`constellation`]: LED centroids from a stereo pair to 3-D points (common parallel
 //!   configuration, epipolar matching, triangulation) and the fit of a known LED constellation
 //!   to them (the Micro-RoSA-2 line fit, weighted Kabsch/Umeyama), with covariances.
-//! - [`marker`]: single-marker pose by IPPE with both planar solutions, general PnP for boards,
+//! - [`marker`]: single-marker and planar-board pose by IPPE with both planar solutions, the
 //!   pose covariance from corner noise.
 //! - [`pnp`]: general PnP for boards and other rigid targets, planar or not, from 4 or more
 //!   points: EPnP (and IPPE for planar targets) refined by Levenberg-Marquardt on the pixel

@@ -250,6 +250,7 @@ fn covariance_predicts_the_pose_scatter() {
         assert!(est[(5, 5)] > 0.0);
     }
     let mean_chi2 = chi2 / trials as f64;
+    println!("mean chi2 {mean_chi2:.3} (6 expected)");
     assert!((mean_chi2 - 6.0).abs() < 0.6, "mean chi2 {mean_chi2}");
     for k in 0..6 {
         let ratio = second[(k, k)] / trials as f64 / cov[(k, k)];

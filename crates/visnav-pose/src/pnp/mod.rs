@@ -21,6 +21,18 @@
 //! `N = 3, 4` null-space starts and is less reliable than with 6 or more (OpenCV's `ITERATIVE`
 //! needs 6 for non-planar targets); the refinement does not care.
 //!
+//! # Accuracy and speed (measured)
+//! Against OpenCV 5.1.0 on the golden vectors (`tests/pnp_golden.rs`; 4 distorted cameras,
+//! 6 point sets, planar and not): noise-free poses equal the truth to 1e-9 (worst 1e-14
+//! rad over 200 random scenes, `tests/pnp_props.rs`); with 0.5 px noise the RMS is never worse
+//! than `SOLVEPNP_ITERATIVE`'s + 1e-6 px and the pose lies within 2.1e-3 standard deviations
+//! of its pose where both reach the same minimum (in one case of 24 OpenCV stops in a worse
+//! one, 1.40 px against 0.76 px). [`epnp`] agrees with `SOLVEPNP_EPNP` to 1e-7 noise-free
+//! (non-planar) and reprojects better on planar targets. The covariance predicts the scatter
+//! of 400 noisy solutions (mean chi-square 6.01 for 6 degrees of freedom). Time on a shared
+//! 2-core machine, single-threaded (`tools/peer/peer_pnp.py`): [`solve_pnp`] 0.25 to 0.33 of
+//! `SOLVEPNP_ITERATIVE`'s, [`epnp`] 0.3 to 0.6 of `SOLVEPNP_EPNP`'s.
+//!
 //! # Example
 //! ```
 //! use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
