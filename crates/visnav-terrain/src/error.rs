@@ -68,4 +68,10 @@ pub enum TerrainError {
         /// Actual height, pixels.
         got_h: usize,
     },
+    /// A geometry computation failed (rectification, projection).
+    #[error("geometry: {0}")]
+    Geometry(#[from] visnav_geom::GeomError),
+    /// An image operation failed (its message; `visnav_image::ImageError` is not `Clone`).
+    #[error("image: {0}")]
+    Image(String),
 }

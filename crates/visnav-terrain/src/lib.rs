@@ -7,6 +7,15 @@
 //!   transform.
 //! - [`planner`]: [`plan`], A* on the 8-connected grid with a clearance cost, then
 //!   line-of-sight shortcutting to a few waypoints.
+//! - [`sgm`]: [`Sgm`], dense disparity by semi-global matching (Hirschmüller 2008) with a
+//!   census cost, left-right and uniqueness checks; buffers allocated once.
+//! - [`stereo`]: [`StereoRectifier`] (Bouguet rectification maps built once) and
+//!   [`points_from_disparity`] (disparity to points in the rectified left camera through `Q`).
+//!
+//! The ground-control chain: rectify the head's pair, [`Sgm::compute`],
+//! [`points_from_disparity`], move the points to the world (`world_from_left * R1^T`),
+//! [`ElevationMap::from_points`], [`TraversabilityMap::from_elevation`], add the known hazards,
+//! inflate by the rover radius, [`plan`].
 //!
 //! Frames: world x, y on the ground, z up (the lander frame of the lander mission).
 //!
@@ -29,10 +38,14 @@ pub mod elevation;
 mod error;
 pub mod grid;
 pub mod planner;
+pub mod sgm;
+pub mod stereo;
 pub mod traversability;
 
 pub use elevation::{CellStats, ElevationMap};
 pub use error::TerrainError;
 pub use grid::{Cell, GridSpec};
 pub use planner::{PlannedPath, PlannerConfig, plan};
+pub use sgm::{Sgm, SgmConfig, SgmPaths, SgmStats};
+pub use stereo::{StereoPoint, StereoRectifier, points_from_disparity};
 pub use traversability::{CellClass, TraversabilityConfig, TraversabilityMap};
