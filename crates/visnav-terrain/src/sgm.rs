@@ -19,6 +19,10 @@
 //! Disparity is `u_left - u_right` in pixels (OpenCV's convention); invalid pixels are NaN.
 //! [`Sgm`] holds every buffer (the cost volume and the path sums, `width * height *
 //! num_disparities` bytes and twice that) and reuses them for each frame.
+//!
+//! Cost: one thread, no SIMD intrinsics; `cargo bench -p visnav-terrain --bench sgm` measured
+//! 0.48-0.51 s for a 480 x 640 pair over 208 disparities with 8 paths (a shared 2-core
+//! development machine), with about 192 MB of buffers.
 
 use crate::TerrainError;
 use serde::{Deserialize, Serialize};
