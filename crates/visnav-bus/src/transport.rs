@@ -421,4 +421,9 @@ impl crate::node::Transport for ZenohTransport {
             std::thread::sleep(Duration::from_millis(1).min(timeout));
         }
     }
+
+    fn losses(&self) -> (u64, u64) {
+        let s = self.stats();
+        (s.rejected, s.missed)
+    }
 }

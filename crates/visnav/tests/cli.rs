@@ -195,15 +195,48 @@ fn sim_render_writes_frames_and_truth() {
 }
 
 #[test]
-fn demo_prints_a_table_and_json() {
-    let out = visnav(&["demo"]);
-    assert!(out.status.success());
-    let text = String::from_utf8_lossy(&out.stdout);
+fn demo_measures_every_landed_mission_and_writes_the_report() {
+    let dir = std::env::temp_dir().join(format!("visnav-demo-report-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let v = json(&visnav(&[
+        "demo",
+        "--json",
+        "--report",
+        dir.to_str().unwrap(),
+    ]));
+    let lander = &v["missions"]["lander"];
+    // The paper's experiment (README table; lander evaluate measures the same with seed 1).
+    assert!(
+        lander["precision_mm_at_7_5m"].as_f64().unwrap() < 5.0,
+        "{v}"
+    );
+    assert!(
+        lander["segment_inaccuracy_mm"].as_f64().unwrap() < 10.0,
+        "{v}"
+    );
+    assert_eq!(lander["failed_fixes"], 0);
+    // The traverse as nodes got to the site.
+    let traverse = &v["missions"]["lander_traverse"];
+    assert_eq!(traverse["arrived"], true, "{v}");
+    assert!(
+        traverse["min_hazard_clearance_m"].as_f64().unwrap() > 0.2,
+        "{v}"
+    );
+    // The report: one self-contained page with the table, the plots and a frame.
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
     for m in ["lander", "dock", "follow", "approach"] {
-        assert!(text.contains(m));
+        assert!(html.contains(m));
     }
-    let v = json(&visnav(&["demo", "--json"]));
-    assert!(v["missions"].is_object());
+    assert!(html.matches("<svg").count() >= 4, "plots and the frame");
+    assert!(
+        html.contains("data:image/png;base64,iVBORw0KGgo"),
+        "an inline PNG"
+    );
+    assert!(
+        !html.contains("src=\"http"),
+        "nothing fetched from elsewhere"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

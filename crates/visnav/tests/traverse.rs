@@ -19,26 +19,51 @@ fn traverse_reaches_the_site_recordings_are_deterministic_and_replay_identically
         ..Default::default()
     };
     let (a, b) = (scratch("a"), scratch("b"));
-    let (r, plan) = run_in_process(&scenario, &RecordTo { dir: Some(a.clone()) }, |_| {}).unwrap();
+    let (r, plan) = run_in_process(
+        &scenario,
+        &RecordTo {
+            dir: Some(a.clone()),
+        },
+        |_| {},
+    )
+    .unwrap();
     // The figures that matter: it got there, never touched a rock, stayed on the path, and the
     // lander's fixes were as good as its calibration allows (lander evaluate: up to 48 mm).
     assert!(r.arrived, "{r:?}");
-    assert!(r.final_distance_to_goal_m < 0.1, "{}", r.final_distance_to_goal_m);
+    assert!(
+        r.final_distance_to_goal_m < 0.1,
+        "{}",
+        r.final_distance_to_goal_m
+    );
     assert!(
         r.min_hazard_clearance_m > 0.2,
         "came within {} m of a rock",
         r.min_hazard_clearance_m
     );
-    assert!(r.max_cross_track_m < scenario.off_track_margin_m, "{}", r.max_cross_track_m);
+    assert!(
+        r.max_cross_track_m < scenario.off_track_margin_m,
+        "{}",
+        r.max_cross_track_m
+    );
     assert!(r.fixes >= 70, "{} fixes", r.fixes);
     assert!(r.fix_error_rms_mm < 50.0, "{} mm", r.fix_error_rms_mm);
     assert_eq!(r.safe_mode_entries, 0);
     assert!(plan.plan.waypoints.len() >= 3);
 
     // Determinism: the same scenario again writes the same bytes.
-    run_in_process(&scenario, &RecordTo { dir: Some(b.clone()) }, |_| {}).unwrap();
+    run_in_process(
+        &scenario,
+        &RecordTo {
+            dir: Some(b.clone()),
+        },
+        |_| {},
+    )
+    .unwrap();
     for node in ["ground", "vehicle", "lander", "rover"] {
-        let (fa, fb) = (a.join(format!("{node}.mcap")), b.join(format!("{node}.mcap")));
+        let (fa, fb) = (
+            a.join(format!("{node}.mcap")),
+            b.join(format!("{node}.mcap")),
+        );
         let (x, y) = (std::fs::read(&fa).unwrap(), std::fs::read(&fb).unwrap());
         assert!(x.len() > 1000, "{node}: {} bytes", x.len());
         assert!(x == y, "{node}: the two runs' recordings differ");

@@ -77,6 +77,11 @@ impl Clock for SystemClock {
 
 /// What a node is handed.
 #[derive(Debug, Clone, PartialEq)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "inputs are handed by reference, a few tens per second; boxing the message would \
+              cost an allocation per input for nothing"
+)]
 pub enum Input {
     /// The node's period elapsed.
     Tick,

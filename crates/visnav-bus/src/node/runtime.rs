@@ -24,6 +24,10 @@ pub trait Transport {
     /// Appends the messages received (as [`Input::Message`]), waiting at most `timeout` for the
     /// first one.
     fn poll(&mut self, timeout: Duration, into: &mut Vec<Input>) -> Result<(), TransportError>;
+    /// Packets rejected on decoding and packets known lost (sequence gaps), so far.
+    fn losses(&self) -> (u64, u64) {
+        (0, 0)
+    }
 }
 
 /// What can stop a runtime.
@@ -65,6 +69,10 @@ pub struct RuntimeStats {
     pub transport_errors: u64,
     /// Messages dropped because one event set off more than [`MAX_CASCADE`] deliveries.
     pub cascade_drops: u64,
+    /// Packets the transport rejected (malformed, corrupt, foreign).
+    pub rejected: u64,
+    /// Packets the transport knows it lost (its bounded queues overflowed, or the network).
+    pub missed: u64,
 }
 
 /// The most deliveries one event may cause (a guard against nodes answering each other in a
@@ -185,7 +193,11 @@ impl Runtime {
 
     /// The counters so far.
     pub fn stats(&self) -> RuntimeStats {
-        self.stats
+        let mut s = self.stats;
+        if let Some(t) = self.transport.as_ref() {
+            (s.rejected, s.missed) = t.losses();
+        }
+        s
     }
 
     fn record<F: FnOnce(&mut NodeRecorder) -> Result<(), visnav_io::recording::RecordingError>>(
@@ -372,7 +384,7 @@ impl Runtime {
             self.tick_due(t, &mut observe);
         }
         self.stop_all(end_ns, &mut observe);
-        Ok(self.stats)
+        Ok(self.stats())
     }
 
     /// Runs in real time on `clock` until `end_ns` (if given) or until `stop` is set, polling
@@ -413,7 +425,7 @@ impl Runtime {
             }
         }
         self.stop_all(clock.now_ns(), &mut observe);
-        Ok(self.stats)
+        Ok(self.stats())
     }
 }
 

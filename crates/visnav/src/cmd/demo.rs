@@ -10,6 +10,16 @@ pub struct Args {
     /// Print `{"missions": {...}}` as JSON on stdout instead of the table.
     #[arg(long)]
     json: bool,
+    /// Run the lander traverse as separate node processes (`visnav node ground|lander|rover`)
+    /// over Zenoh on loopback, in real time, instead of in one process on simulated time.
+    #[arg(long)]
+    distributed: bool,
+    /// Also write DIR/index.html: a self-contained report with plots and sample frames.
+    #[arg(long, value_name = "DIR")]
+    report: Option<std::path::PathBuf>,
+    /// Record every node's inputs and outputs to DIR/{node}.mcap (`visnav replay` reads them).
+    #[arg(long, value_name = "DIR")]
+    record: Option<std::path::PathBuf>,
 }
 
 /// A mission's row in the demo table.
@@ -20,7 +30,7 @@ struct MissionRow {
     measured: Option<Map<String, Value>>,
 }
 
-fn lander() -> Result<Map<String, Value>> {
+fn lander() -> Result<(Map<String, Value>, visnav::missions::lander::Evaluation)> {
     let bar = indicatif::ProgressBar::new(8);
     bar.set_style(
         indicatif::ProgressStyle::with_template(
@@ -51,11 +61,16 @@ fn lander() -> Result<Map<String, Value>> {
         json!(e.cycles * e.placements.len() - e.failed_fixes),
     );
     m.insert("fixes_per_s".into(), json!(e.fixes_per_s.round()));
-    Ok(m)
+    Ok((m, e))
 }
 
+type Traverse = (
+    visnav::missions::traverse::TraverseResult,
+    visnav::missions::traverse::TerrainPlan,
+);
+
 /// The lander mission as nodes: ground plans, lander fixes, rover drives, in one process.
-fn traverse(record: Option<&std::path::Path>) -> Result<Map<String, Value>> {
+fn traverse(record: Option<&std::path::Path>) -> Result<Traverse> {
     use visnav::missions::traverse::{RecordTo, TraverseScenario, run_in_process};
     let scenario = TraverseScenario::default();
     let bar = indicatif::ProgressBar::new(scenario.duration_s as u64);
@@ -68,9 +83,98 @@ fn traverse(record: Option<&std::path::Path>) -> Result<Map<String, Value>> {
     let record = RecordTo {
         dir: record.map(|p| p.to_path_buf()),
     };
-    let (r, _) = run_in_process(&scenario, &record, |t| bar.set_position(t as u64))?;
+    let r = run_in_process(&scenario, &record, |t| bar.set_position(t as u64))?;
     bar.finish_and_clear();
-    Ok(traverse_figures(&r))
+    Ok(r)
+}
+
+/// The traverse as three `visnav node` processes over Zenoh on loopback, watched from here.
+#[cfg(feature = "zenoh")]
+fn traverse_distributed(record: Option<&std::path::Path>) -> Result<Traverse> {
+    use anyhow::Context as _;
+    use std::process::{Command, Stdio};
+    use std::sync::atomic::AtomicBool;
+    use visnav::missions::traverse::{TraverseMonitor, TraverseScenario, plan};
+    use visnav_bus::node::{Clock, Runtime, SystemClock};
+    use visnav_bus::transport::{Bus, BusConfig, ZenohTransport};
+    let scenario = TraverseScenario::default();
+    let free = || -> Result<u16> {
+        Ok(std::net::TcpListener::bind("127.0.0.1:0")?
+            .local_addr()?
+            .port())
+    };
+    let (rover_port, monitor_port) = (free()?, free()?);
+    let bus = Bus::open(
+        &BusConfig::loopback(monitor_port, &[rover_port]),
+        visnav_bus::NodeId(9),
+    )?;
+    let mut runtime = Runtime::with_transport(Box::new(ZenohTransport::new(bus, 4096)));
+    runtime.observe(visnav::nodes::topics::ALL)?;
+    let exe = std::env::current_exe().context("finding the visnav executable")?;
+    let duration = format!("{}", scenario.duration_s + 3.0);
+    let mut children = Vec::new();
+    for (which, listen) in [("rover", true), ("ground", false), ("lander", false)] {
+        let mut c = Command::new(&exe);
+        c.args(["node", which, "--duration", &duration]);
+        if listen {
+            c.args([
+                "--listen",
+                &rover_port.to_string(),
+                "--connect",
+                &monitor_port.to_string(),
+            ]);
+        } else {
+            c.args(["--connect", &format!("{rover_port},{monitor_port}")]);
+        }
+        if let Some(dir) = record {
+            c.arg("--record").arg(dir);
+        }
+        c.stdout(Stdio::null()).stderr(Stdio::inherit());
+        children.push((
+            which,
+            c.spawn()
+                .with_context(|| format!("starting visnav node {which}"))?,
+        ));
+        std::thread::sleep(std::time::Duration::from_millis(300));
+    }
+    let bar = indicatif::ProgressBar::new(scenario.duration_s as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "lander: traverse as processes over Zenoh [{bar:30}] {pos}/{len} s",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let mut monitor = TraverseMonitor::new(&scenario)?;
+    let clock = SystemClock;
+    let t0 = clock.now_ns();
+    let end = t0 + (scenario.duration_s * 1e9) as u64;
+    runtime.run_realtime(
+        &clock,
+        Some(end),
+        &AtomicBool::new(false),
+        |now, topic, m| {
+            monitor.observe(topic, m);
+            bar.set_position(now.saturating_sub(t0) / 1_000_000_000);
+        },
+    )?;
+    bar.finish_and_clear();
+    for (which, mut c) in children {
+        let status = c
+            .wait()
+            .with_context(|| format!("waiting for visnav node {which}"))?;
+        if !status.success() {
+            anyhow::bail!("visnav node {which} failed: {status}");
+        }
+    }
+    Ok((monitor.result(), plan(&scenario)?))
+}
+
+#[cfg(not(feature = "zenoh"))]
+fn traverse_distributed(_record: Option<&std::path::Path>) -> Result<Traverse> {
+    anyhow::bail!(
+        "--distributed needs the Zenoh transport: \
+         cargo run --release -p visnav --features zenoh -- demo --distributed"
+    )
 }
 
 fn traverse_figures(r: &visnav::missions::traverse::TraverseResult) -> Map<String, Value> {
@@ -80,10 +184,7 @@ fn traverse_figures(r: &visnav::missions::traverse::TraverseResult) -> Map<Strin
         "final_distance_to_goal_m".into(),
         json!(round3(r.final_distance_to_goal_m)),
     );
-    m.insert(
-        "time_to_goal_s".into(),
-        json!(r.time_to_goal_s.map(|t| round2(t))),
-    );
+    m.insert("time_to_goal_s".into(), json!(r.time_to_goal_s.map(round2)));
     m.insert("fix_error_rms_mm".into(), json!(round2(r.fix_error_rms_mm)));
     m.insert(
         "min_hazard_clearance_m".into(),
@@ -106,16 +207,29 @@ fn round2(v: f64) -> f64 {
     (v * 100.0).round() / 100.0
 }
 
-fn missions() -> Result<Vec<MissionRow>> {
-    Ok(vec![
+struct Measured {
+    rows: Vec<MissionRow>,
+    evaluation: visnav::missions::lander::Evaluation,
+    traverse: Traverse,
+}
+
+fn missions(args: &Args) -> Result<Measured> {
+    let (lander_figures, evaluation) = lander()?;
+    let traverse = if args.distributed {
+        traverse_distributed(args.record.as_deref())?
+    } else {
+        traverse(args.record.as_deref())?
+    };
+    let rows = vec![
         MissionRow {
             name: "lander",
             published: "4 cm accuracy, 2 cm precision at 7.5 m (Micro-RoSA-2)",
-            measured: Some({
-                let mut m = lander()?;
-                m.extend(traverse(None)?);
-                m
-            }),
+            measured: Some(lander_figures),
+        },
+        MissionRow {
+            name: "lander_traverse",
+            published: "ground-designated goal reached on lander fixes + odometry",
+            measured: Some(traverse_figures(&traverse.0)),
         },
         MissionRow {
             name: "dock",
@@ -132,24 +246,55 @@ fn missions() -> Result<Vec<MissionRow>> {
             published: "20/20 targets at 5 % steps, 19/20 at 25 % (MER VTT)",
             measured: None,
         },
-    ])
+    ];
+    Ok(Measured {
+        rows,
+        evaluation,
+        traverse,
+    })
 }
 
 /// Runs the demo.
 pub fn run(args: &Args) -> Result<()> {
-    let rows = missions()?;
+    let measured = missions(args)?;
+    let rows = &measured.rows;
     if args.json {
         let mut missions = Map::new();
-        for row in &rows {
+        for row in rows {
             if let Some(measured) = &row.measured {
                 missions.insert(row.name.to_owned(), Value::Object(measured.clone()));
             }
         }
         println!("{}", json!({ "missions": missions }));
-        return Ok(());
     }
-    println!("{:<10} {:<64} published", "mission", "measured (simulator)");
-    for row in &rows {
+    let table = table(rows);
+    if !args.json {
+        print!("{table}");
+    }
+    if let Some(dir) = &args.report {
+        let start = visnav::missions::traverse::TraverseScenario::default().start;
+        let path = super::report::write(
+            dir,
+            &table,
+            &measured.evaluation,
+            &measured.traverse.0,
+            &measured.traverse.1,
+            start,
+        )?;
+        eprintln!("report: {}", path.display());
+    }
+    Ok(())
+}
+
+fn table(rows: &[MissionRow]) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{:<16} {:<58} published",
+        "mission", "measured (simulator)"
+    );
+    for row in rows {
         let measured: Vec<String> = match &row.measured {
             Some(m) => m.iter().map(|(k, v)| format!("{k}={v}")).collect(),
             None => vec!["not landed yet".to_owned()],
@@ -161,8 +306,8 @@ pub fn run(args: &Args) -> Result<()> {
             } else {
                 ("", "")
             };
-            println!("{:<10} {:<64} {}", name, chunk.join(", "), published);
+            let _ = writeln!(s, "{:<16} {:<58} {}", name, chunk.join(", "), published);
         }
     }
-    Ok(())
+    s
 }

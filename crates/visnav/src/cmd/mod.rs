@@ -8,5 +8,6 @@ pub mod localize;
 pub mod marker;
 pub mod node;
 pub mod replay;
+pub mod report;
 pub mod sim;
 pub mod stereo;

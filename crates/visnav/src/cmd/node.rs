@@ -1,12 +1,12 @@
 //! `visnav node NAME`: one of the lander mission's nodes as its own process, over Zenoh.
 
-use anyhow::{Context, Result};
 #[cfg(not(feature = "zenoh"))]
 use anyhow::bail;
+use anyhow::{Context, Result};
 use std::path::PathBuf;
-use visnav::missions::traverse::TraverseScenario;
 #[cfg(feature = "zenoh")]
 use visnav::missions::traverse;
+use visnav::missions::traverse::TraverseScenario;
 
 /// Which node.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -129,6 +129,20 @@ pub fn run(args: &Args) -> Result<()> {
         .map(|s| clock.now_ns() + (s.max(0.0) * 1e9) as u64);
     tracing::info!("{}: running", args.which.name());
     let stats = runtime.run_realtime(&clock, end, &AtomicBool::new(false), |_, _, _| {})?;
-    eprintln!("{}: {stats:?}", args.which.name());
+    // The counters, as one JSON line on stdout (DESIGN.md: results on stdout).
+    println!(
+        "{}",
+        serde_json::json!({
+            "node": args.which.name(),
+            "inputs": stats.inputs,
+            "sent": stats.sent,
+            "received": stats.received,
+            "rejected": stats.rejected,
+            "missed": stats.missed,
+            "node_errors": stats.node_errors,
+            "record_errors": stats.record_errors,
+            "transport_errors": stats.transport_errors,
+        })
+    );
     Ok(())
 }

@@ -80,7 +80,7 @@ impl Default for TraverseScenario {
             rover_radius_m: 0.25,
             off_track_margin_m: 0.3,
             slip: 0.1,
-            duration_s: 60.0,
+            duration_s: 45.0,
             seed: 7,
         }
     }
@@ -110,7 +110,7 @@ pub fn stereo_ground_points(seed: u64) -> Result<Vec<Point3<f64>>> {
     let params = StereoHeadParams::default();
     let head = params.build()?;
     let f = head.left.intrinsics.fx;
-    let mut rng = SimRng::new(seed ^ 0x7E44_A1);
+    let mut rng = SimRng::new(seed ^ 0x007E_44A1);
     let mut points = Vec::new();
     let origin = Point3::from(head.world_from_left.translation.vector);
     for v in 0..params.height_px {

@@ -1,0 +1,428 @@
+//! The lander mission's nodes as separate `visnav node` processes over Zenoh on loopback,
+//! and the faults issue 6 says they must survive:
+//! - the lander process killed (SIGKILL) and restarted: the rover stops within 1 s of the last
+//!   fix and resumes after the restart; the killed lander's recording keeps every fix it sent;
+//! - a flood of junk and foreign packets from a misbehaving node: bounded queues, the rover's
+//!   memory does not grow, the junk is counted;
+//! - a network partition between lander and rover (a TCP proxy on the link that cuts it and
+//!   refuses connections): the rover stops within 1 s, resumes when the link heals;
+//! - the rover's real-time recording replays identically through `visnav replay`.
+#![cfg(feature = "zenoh")]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    reason = "test helpers outside #[test] functions"
+)]
+
+use std::io::{Read, Write};
+use std::net::{TcpListener, TcpStream};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::Arc;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+use visnav::nodes::topics;
+use visnav_bus::node::{Clock, Input, SystemClock, recorded_inputs, recorded_outputs};
+use visnav_bus::{Actuation, Message};
+use visnav_io::recording::read_recording;
+
+/// The process tests share the machine's two cores: one at a time.
+static SERIAL: Mutex<()> = Mutex::new(());
+
+fn free_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("visnav-proc-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn node(args: &[&str], log: &Path) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_visnav"))
+        .arg("node")
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(std::fs::File::create(log).unwrap())
+        .spawn()
+        .unwrap()
+}
+
+/// The rover's drive commands so far: (time, driving?).
+fn commands(rover: &Path) -> Vec<(u64, bool)> {
+    let Ok(rec) = read_recording(rover) else {
+        return vec![];
+    };
+    recorded_outputs(&rec)
+        .unwrap_or_default()
+        .into_iter()
+        .filter_map(|(t, o)| match o.message {
+            Message::ActuatorCommand(c) if o.topic == topics::COMMAND => {
+                Some((t, matches!(c.actuation, Actuation::Drive { .. })))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// Fixes the rover received: (time received, time of validity).
+fn fixes_received(rover: &Path) -> Vec<(u64, u64)> {
+    let rec = read_recording(rover).unwrap();
+    recorded_inputs(&rec)
+        .unwrap()
+        .into_iter()
+        .filter_map(|(t, i)| match i {
+            Input::Message {
+                topic,
+                message: Message::PoseFix(f),
+                ..
+            } if topic == topics::FIX => Some((t, f.time_of_validity_ns)),
+            _ => None,
+        })
+        .collect()
+}
+
+fn wait_for(what: &str, timeout: Duration, mut ok: impl FnMut() -> bool) {
+    let deadline = Instant::now() + timeout;
+    while Instant::now() < deadline {
+        if ok() {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    panic!("timed out waiting for {what}");
+}
+
+fn driving_since(rover: &Path, since_ns: u64, seconds: f64) -> bool {
+    commands(rover)
+        .iter()
+        .filter(|(t, d)| *t > since_ns && *d)
+        .count() as f64
+        >= seconds * 10.0
+}
+
+fn rss_kb(pid: u32) -> u64 {
+    std::fs::read_to_string(format!("/proc/{pid}/status"))
+        .unwrap_or_default()
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+        .unwrap_or(0)
+}
+
+fn stats_line(child: Child) -> serde_json::Value {
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "node exited with {}", out.status);
+    let text = String::from_utf8_lossy(&out.stdout);
+    serde_json::from_str(text.lines().last().unwrap_or("{}")).unwrap()
+}
+
+/// After an outage that began at `cut_ns`: the first stop after the last fix before the cut,
+/// and how long after that fix's time of validity it came.
+fn stop_after_outage(rover: &Path, cut_ns: u64) -> (u64, f64) {
+    let last = fixes_received(rover)
+        .into_iter()
+        .filter(|(t, _)| *t < cut_ns)
+        .map(|(_, tov)| tov)
+        .max()
+        .expect("fixes before the outage");
+    let stop = commands(rover)
+        .into_iter()
+        .find(|(t, d)| *t > last && !*d)
+        .expect("a stop after the outage")
+        .0;
+    (last, (stop - last) as f64 * 1e-9)
+}
+
+#[test]
+fn lander_killed_and_restarted_and_a_flood_the_rover_stops_resumes_and_loses_nothing() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = scratch("kill");
+    let r = free_port().to_string();
+    let rover_file = dir.join("rover/rover.mcap");
+    let rover = node(
+        &[
+            "rover",
+            "--listen",
+            &r,
+            "--duration",
+            "40",
+            "--record",
+            dir.join("rover").to_str().unwrap(),
+        ],
+        &dir.join("rover.log"),
+    );
+    std::thread::sleep(Duration::from_millis(500));
+    let ground = node(
+        &[
+            "ground",
+            "--connect",
+            &r,
+            "--duration",
+            "40",
+            "--record",
+            dir.join("ground").to_str().unwrap(),
+        ],
+        &dir.join("ground.log"),
+    );
+    let mut lander = node(
+        &[
+            "lander",
+            "--connect",
+            &r,
+            "--record",
+            dir.join("lander1").to_str().unwrap(),
+        ],
+        &dir.join("lander1.log"),
+    );
+    wait_for("the rover to drive 3 s", Duration::from_secs(25), || {
+        driving_since(&rover_file, 0, 3.0)
+    });
+
+    // A misbehaving node floods the fix topic: junk bytes and valid packets of the wrong kind.
+    let rss_before = rss_kb(rover.id());
+    {
+        use visnav_bus::transport::{Bus, BusConfig};
+        let bus = Bus::open(
+            &BusConfig::loopback(0, &[r.parse().unwrap()]),
+            visnav_bus::NodeId(99),
+        )
+        .unwrap();
+        let mut p = bus.publisher(topics::FIX).unwrap();
+        std::thread::sleep(Duration::from_millis(300));
+        let junk = Message::Telemetry(visnav_bus::canonical::telemetry());
+        for i in 0..3000u32 {
+            p.send_raw(&i.to_le_bytes().repeat(9)).unwrap();
+            p.send(&junk).unwrap();
+        }
+        std::thread::sleep(Duration::from_millis(500));
+    }
+    let rss_after = rss_kb(rover.id());
+
+    // The lander dies.
+    std::thread::sleep(Duration::from_secs(1));
+    lander.kill().unwrap();
+    lander.wait().unwrap();
+    let kill_ns = SystemClock.now_ns();
+    std::thread::sleep(Duration::from_secs(3));
+    let restart_ns = SystemClock.now_ns();
+    let lander2 = node(
+        &[
+            "lander",
+            "--connect",
+            &r,
+            "--duration",
+            "14",
+            "--record",
+            dir.join("lander2").to_str().unwrap(),
+        ],
+        &dir.join("lander2.log"),
+    );
+    wait_for(
+        "the rover to drive again after the restart",
+        Duration::from_secs(20),
+        || driving_since(&rover_file, restart_ns, 1.0),
+    );
+    let rover_stats = stats_line(rover);
+    stats_line(ground);
+    stats_line(lander2);
+
+    // Stopped within 1 s of the last fix, resumed after the restart.
+    let (last_fix, stopped_after) = stop_after_outage(&rover_file, kill_ns);
+    eprintln!(
+        "kill: stopped {stopped_after:.3} s after the last fix; flood: {rover_stats}; \
+         rover RSS {rss_before} -> {rss_after} kB"
+    );
+    assert!(
+        stopped_after <= 1.0,
+        "the rover stopped {stopped_after:.3} s after the last fix"
+    );
+    let resumed = commands(&rover_file)
+        .into_iter()
+        .find(|(t, d)| *t > restart_ns && *d)
+        .unwrap()
+        .0;
+    assert!(resumed > last_fix);
+    assert!(
+        (resumed - restart_ns) as f64 * 1e-9 < 15.0,
+        "resumed {} s after the restart",
+        (resumed - restart_ns) as f64 * 1e-9
+    );
+
+    // Nothing the killed lander recorded is lost: every fix the rover got from it is in its
+    // recording, which reads back although the process died mid-file.
+    let lander1 = read_recording(dir.join("lander1/lander.mcap")).unwrap();
+    let sent: Vec<u64> = recorded_outputs(&lander1)
+        .unwrap()
+        .into_iter()
+        .filter_map(|(_, o)| match o.message {
+            Message::PoseFix(f) => Some(f.time_of_validity_ns),
+            _ => None,
+        })
+        .collect();
+    let got: Vec<u64> = fixes_received(&rover_file)
+        .into_iter()
+        .filter(|(t, _)| *t < kill_ns)
+        .map(|(_, tov)| tov)
+        .collect();
+    assert!(got.len() >= 5, "{} fixes before the kill", got.len());
+    for tov in &got {
+        assert!(
+            sent.contains(tov),
+            "fix {tov} missing from the lander's recording"
+        );
+    }
+
+    // The flood: counted, bounded.
+    assert!(
+        rover_stats["rejected"].as_u64().unwrap() > 0,
+        "{rover_stats}"
+    );
+    assert!(
+        rss_after < rss_before + 30_000,
+        "rover memory grew from {rss_before} kB to {rss_after} kB"
+    );
+
+    // The rover's real-time recording replays identically.
+    let out = Command::new(env!("CARGO_BIN_EXE_visnav"))
+        .arg("replay")
+        .arg(&rover_file)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{} {}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A TCP proxy whose link can be cut: while down it closes every connection and refuses new
+/// ones (what a radio link going out of range looks like to TCP).
+fn proxy(listen: TcpListener, to: u16, up: Arc<AtomicBool>) {
+    std::thread::spawn(move || {
+        for client in listen.incoming().flatten() {
+            if !up.load(Ordering::SeqCst) {
+                continue; // dropped: refused
+            }
+            let Ok(server) = TcpStream::connect(("127.0.0.1", to)) else {
+                continue;
+            };
+            for (mut a, mut b) in [
+                (client.try_clone().unwrap(), server.try_clone().unwrap()),
+                (server, client),
+            ] {
+                let up = up.clone();
+                std::thread::spawn(move || {
+                    a.set_read_timeout(Some(Duration::from_millis(50))).unwrap();
+                    let mut buf = [0u8; 16384];
+                    loop {
+                        if !up.load(Ordering::SeqCst) {
+                            let _ = a.shutdown(std::net::Shutdown::Both);
+                            let _ = b.shutdown(std::net::Shutdown::Both);
+                            return;
+                        }
+                        match a.read(&mut buf) {
+                            Ok(0) => return,
+                            Ok(n) => {
+                                if b.write_all(&buf[..n]).is_err() {
+                                    return;
+                                }
+                            }
+                            Err(e)
+                                if matches!(
+                                    e.kind(),
+                                    std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
+                                ) => {}
+                            Err(_) => return,
+                        }
+                    }
+                });
+            }
+        }
+    });
+}
+
+#[test]
+fn a_partition_between_lander_and_rover_stops_the_rover_until_the_link_heals() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = scratch("partition");
+    let r = free_port();
+    let listener = TcpListener::bind("127.0.0.1:0").unwrap();
+    let p = listener.local_addr().unwrap().port().to_string();
+    let up = Arc::new(AtomicBool::new(true));
+    proxy(listener, r, up.clone());
+    let rover_file = dir.join("rover/rover.mcap");
+    let rs = r.to_string();
+    let rover = node(
+        &[
+            "rover",
+            "--listen",
+            &rs,
+            "--duration",
+            "32",
+            "--record",
+            dir.join("rover").to_str().unwrap(),
+        ],
+        &dir.join("rover.log"),
+    );
+    std::thread::sleep(Duration::from_millis(500));
+    let ground = node(
+        &["ground", "--connect", &rs, "--duration", "32"],
+        &dir.join("ground.log"),
+    );
+    // The lander reaches the rover only through the proxy.
+    let lander = node(
+        &["lander", "--connect", &p, "--duration", "32"],
+        &dir.join("lander.log"),
+    );
+    wait_for("the rover to drive 3 s", Duration::from_secs(25), || {
+        driving_since(&rover_file, 0, 3.0)
+    });
+    up.store(false, Ordering::SeqCst);
+    let cut_ns = SystemClock.now_ns();
+    std::thread::sleep(Duration::from_secs(3));
+    // Nothing reaches the rover from the lander while the link is down.
+    let during: Vec<_> = fixes_received(&rover_file)
+        .into_iter()
+        .filter(|(t, _)| *t > cut_ns + 300_000_000)
+        .collect();
+    assert!(
+        during.is_empty(),
+        "{} fixes through a cut link",
+        during.len()
+    );
+    up.store(true, Ordering::SeqCst);
+    let heal_ns = SystemClock.now_ns();
+    wait_for(
+        "the rover to drive again after the link healed",
+        Duration::from_secs(20),
+        || driving_since(&rover_file, heal_ns, 1.0),
+    );
+    stats_line(rover);
+    stats_line(ground);
+    stats_line(lander);
+    let (_, stopped_after) = stop_after_outage(&rover_file, cut_ns);
+    let resumed = commands(&rover_file)
+        .into_iter()
+        .find(|(t, d)| *t > heal_ns && *d)
+        .map_or(f64::NAN, |(t, _)| (t - heal_ns) as f64 * 1e-9);
+    eprintln!(
+        "partition: stopped {stopped_after:.3} s after the last fix, resumed {resumed:.2} s \
+         after the link healed"
+    );
+    assert!(
+        stopped_after <= 1.0,
+        "the rover stopped {stopped_after:.3} s after the last fix"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
