@@ -39,6 +39,7 @@ mod error;
 pub mod grid;
 pub mod planner;
 pub mod sgm;
+pub mod speckle;
 pub mod stereo;
 pub mod traversability;
 
@@ -47,5 +48,6 @@ pub use error::TerrainError;
 pub use grid::{Cell, GridSpec};
 pub use planner::{PlannedPath, PlannerConfig, plan};
 pub use sgm::{Sgm, SgmConfig, SgmPaths, SgmStats};
+pub use speckle::filter_speckles;
 pub use stereo::{StereoPoint, StereoRectifier, points_from_disparity};
 pub use traversability::{CellClass, TraversabilityConfig, TraversabilityMap};

@@ -59,6 +59,10 @@ pub struct TraversabilityConfig {
     pub min_points_per_cell: u32,
     /// Whether unknown cells count as traversable (optimistic planning) or as hazards.
     pub unknown_traversable: bool,
+    /// Passes of hole filling: an unknown cell with at least 6 of its 8 neighbours free becomes
+    /// free (stereo leaves pixel-sized holes where matching was ambiguous inside ground it
+    /// otherwise sees well; 0 keeps every unknown cell).
+    pub fill_hole_passes: usize,
 }
 
 impl Default for TraversabilityConfig {
@@ -71,6 +75,7 @@ impl Default for TraversabilityConfig {
             slope_window_cells: 2,
             min_points_per_cell: 3,
             unknown_traversable: false,
+            fill_hole_passes: 4,
         }
     }
 }
@@ -91,6 +96,7 @@ impl TraversabilityConfig {
             slope_window_cells,
             min_points_per_cell,
             unknown_traversable,
+            fill_hole_passes: Self::default().fill_hole_passes,
         };
         config.validate()?;
         Ok(config)
@@ -173,7 +179,11 @@ impl TraversabilityMap {
                     class.push(CellClass::Unknown);
                     continue;
                 };
-                let mut step = stats.max_m - stats.min_m > config.max_step_m;
+                // A step within the cell: its height range exceeds the limit and is not just a
+                // stray point (a rock edge of height h over half the cell spreads the points by
+                // h / 2; one mismatched point at height e among n spreads them by e / sqrt(n)).
+                let mut step = stats.max_m - stats.min_m > config.max_step_m
+                    && stats.std_m > config.max_step_m / 3.0;
                 for dr in -1..=1 {
                     for dc in -1..=1 {
                         if let Some(n) = spec.offset(here, dc, dr)
@@ -235,6 +245,32 @@ impl TraversabilityMap {
                 } else {
                     CellClass::Free
                 });
+            }
+        }
+        for _ in 0..config.fill_hole_passes {
+            let before = class.clone();
+            for (i, c) in class.iter_mut().enumerate() {
+                if *c != CellClass::Unknown {
+                    continue;
+                }
+                let Some(here) = spec.cell_at(i) else {
+                    continue;
+                };
+                let mut free = 0;
+                for dr in -1..=1 {
+                    for dc in -1..=1 {
+                        if (dc, dr) != (0, 0)
+                            && let Some(n) = spec.offset(here, dc, dr)
+                            && let Some(j) = spec.index_of(n)
+                            && before.get(j) == Some(&CellClass::Free)
+                        {
+                            free += 1;
+                        }
+                    }
+                }
+                if free >= 6 {
+                    *c = CellClass::Free;
+                }
             }
         }
         Ok(Self::from_classes(spec, class, config.unknown_traversable))
@@ -593,8 +629,15 @@ mod tests {
         // Empty the cells of column 35, rows 10..12 (no data there).
         pts.retain(|p| !((3.5..3.6).contains(&p.x) && (1.0..1.2).contains(&p.y)));
         let elev = ElevationMap::from_points(s, &pts).unwrap();
-        let map =
+        // By default the two-cell hole inside seen ground is filled.
+        let filled =
             TraversabilityMap::from_elevation(&elev, &TraversabilityConfig::default()).unwrap();
+        assert!(filled.is_free(Vector2::new(3.55, 1.05)));
+        let no_fill = TraversabilityConfig {
+            fill_hole_passes: 0,
+            ..Default::default()
+        };
+        let map = TraversabilityMap::from_elevation(&elev, &no_fill).unwrap();
         let at = |x: f64, y: f64| map.class(s.cell_of(Vector2::new(x, y)).unwrap()).unwrap();
         assert_eq!(at(2.0, 2.0), CellClass::Free);
         assert_eq!(at(1.15, 1.15), CellClass::Step);
@@ -604,10 +647,30 @@ mod tests {
         assert!(!map.is_free(Vector2::new(3.55, 1.05)));
         let optimistic = TraversabilityConfig {
             unknown_traversable: true,
-            ..Default::default()
+            ..no_fill
         };
         let map = TraversabilityMap::from_elevation(&elev, &optimistic).unwrap();
         assert!(map.is_free(Vector2::new(3.55, 1.05)));
+    }
+
+    #[test]
+    fn a_stray_point_is_not_a_step_but_a_rock_edge_is() {
+        let s = spec(20, 0.1);
+        let mut pts = flat_points(&s, 64, |_, _| 0.0);
+        // One mismatched stereo point 0.2 m up among the 64 of the cell at (1.05, 1.05)...
+        pts.push(Point3::new(1.05, 1.05, 0.2));
+        // ...and a 10 cm rock covering half of the cell at (0.55, 0.55).
+        for p in pts.iter_mut() {
+            if (0.5..0.55).contains(&p.x) && (0.5..0.6).contains(&p.y) {
+                p.z = 0.1;
+            }
+        }
+        let elev = ElevationMap::from_points(s, &pts).unwrap();
+        let map =
+            TraversabilityMap::from_elevation(&elev, &TraversabilityConfig::default()).unwrap();
+        let at = |x: f64, y: f64| map.class(s.cell_of(Vector2::new(x, y)).unwrap()).unwrap();
+        assert_eq!(at(1.05, 1.05), CellClass::Free);
+        assert_eq!(at(0.55, 0.55), CellClass::Step);
     }
 
     #[test]

@@ -17,12 +17,11 @@ use crate::nodes::rover::RoverNode;
 use crate::nodes::topics;
 use crate::nodes::vehicle::RoverVehicleNode;
 use anyhow::{Context, Result};
-use nalgebra::{Isometry3, Point2, Point3, Vector2, Vector3};
+use nalgebra::{Isometry3, Point3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 use visnav_bus::Message;
 use visnav_bus::node::{NodeRecorder, Runtime};
 use visnav_control::path::GroundPath;
-use visnav_sim::rng::SimRng;
 use visnav_sim::vehicles::lander::StereoHeadParams;
 use visnav_sim::vehicles::rover::{GroundPose, RoverParams};
 use visnav_terrain::{
@@ -104,32 +103,69 @@ pub struct TerrainPlan {
 }
 
 /// Ground points the lander's stereo head measures of the ground it sees (world frame): the
-/// left camera's pixels on every row and every other column cast onto the ground, each displaced along its ray by
-/// the stereo range error of a 0.25 px disparity error (`z^2 sigma_d / (f B)`).
+/// simulator renders the head's stereo pair of the lander scenario's regolith, which is
+/// rectified (Bouguet) and matched by semi-global matching (`visnav_terrain::Sgm`, census
+/// cost; its accuracy on this ground is measured in visnav-terrain's `sgm_lander` test), and
+/// every valid disparity is triangulated through the rectified Q matrix.
 pub fn stereo_ground_points(seed: u64) -> Result<Vec<Point3<f64>>> {
-    let params = StereoHeadParams::default();
-    let head = params.build()?;
-    let f = head.left.intrinsics.fx;
-    let mut rng = SimRng::new(seed ^ 0x007E_44A1);
+    use nalgebra::{Translation3, UnitQuaternion};
+    use visnav_geom::{RectifyOptions, StereoRig};
+    use visnav_image::Image;
+    use visnav_sim::scenario::{Mission, Scenario, Simulation};
+    use visnav_terrain::{Sgm, SgmConfig, StereoRectifier, points_from_disparity};
+    let mut scenario = Scenario::default_for("lander")?;
+    scenario.seed = seed;
+    let Mission::Lander(lander) = &scenario.mission else {
+        anyhow::bail!("the default lander scenario is not a lander mission");
+    };
+    let head = lander.head.build()?;
+    let mut sim = Simulation::new(&scenario)?;
+    let frame = sim
+        .step()?
+        .context("the lander scenario rendered no frame")?;
+    let view = |name: &str| {
+        frame
+            .views
+            .iter()
+            .find(|v| v.camera_name == name)
+            .map(|v| v.image.clone())
+            .with_context(|| format!("no {name} camera in the lander scenario"))
+    };
+    let (raw_left, raw_right) = (view("left")?, view("right")?);
+    let rig = StereoRig {
+        left: head.left,
+        right: head.right,
+        right_from_left: head.world_from_right.inverse() * head.world_from_left,
+    };
+    let rectifier = StereoRectifier::new(&rig, &RectifyOptions::default())?;
+    let (mut left, mut right) = (Image::default(), Image::default());
+    rectifier.rectify(&raw_left, &raw_right, &mut left, &mut right)?;
+    let rect = *rectifier.rectification();
+    let world_from_rectified_left = head.world_from_left
+        * Isometry3::from_parts(
+            Translation3::identity(),
+            UnitQuaternion::from_matrix(&rect.r1).inverse(),
+        );
+    // The settings the sgm_lander test measured (median error 0.57 px on this ground).
+    let config = SgmConfig {
+        census_stride: 3,
+        smooth_radius: 3,
+        p1: 10,
+        p2: 120,
+        ..SgmConfig::with_range(16, 208)?
+    };
+    let (w, h) = rectifier.size();
+    let mut sgm = Sgm::new(config, w, h)?;
+    let mut disparity = Image::default();
+    sgm.compute(&left, &right, &mut disparity)?;
+    // Mismatches come in small islands; the ground is one large smooth region.
+    visnav_terrain::filter_speckles(&mut disparity, 1.0, 400, &mut Vec::new(), &mut Vec::new());
     let mut points = Vec::new();
-    let origin = Point3::from(head.world_from_left.translation.vector);
-    for v in 0..params.height_px {
-        for u in (0..params.width_px).step_by(2) {
-            let ray = head
-                .left
-                .ray_from_pixel(&Point2::new(f64::from(u), f64::from(v)))?;
-            let dir = head.world_from_left.rotation * ray;
-            if dir.z >= -1e-6 {
-                continue; // above the horizon
-            }
-            let t = -origin.z / dir.z;
-            let depth = t * ray.z / ray.norm();
-            let sigma = depth * depth * 0.25 / (f * params.baseline_m);
-            let t = t * (1.0 + sigma * rng.normal() / depth);
-            points.push(origin + dir * t);
-        }
-    }
-    Ok(points)
+    points_from_disparity(&disparity, &rect.q, 12.0, &mut points)?;
+    Ok(points
+        .iter()
+        .map(|p| world_from_rectified_left * p.point_in_rectified_left)
+        .collect())
 }
 
 /// Ground control's plan for `scenario`: the terrain map from the head's points, the known
