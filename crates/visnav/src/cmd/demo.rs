@@ -306,7 +306,8 @@ fn table(rows: &[MissionRow]) -> String {
             } else {
                 ("", "")
             };
-            let _ = writeln!(s, "{:<16} {:<58} {}", name, chunk.join(", "), published);
+            let line = format!("{:<16} {:<58} {}", name, chunk.join(", "), published);
+            let _ = writeln!(s, "{}", line.trim_end());
         }
     }
     s

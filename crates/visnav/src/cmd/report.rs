@@ -216,6 +216,15 @@ pub fn write(
     }
     frame.push_str("</svg>");
     let traverse_json = serde_json::to_string_pretty(traverse)?;
+    let trajectory = traverse_svg(traverse, terrain);
+    // The plots also as files, for pages that embed them (the README does).
+    for (name, svg) in [
+        ("lander_traverse.svg", &trajectory),
+        ("lander_precision.svg", &super::lander::plot(evaluation)),
+    ] {
+        let path = dir.join(name);
+        std::fs::write(&path, svg).with_context(|| format!("writing {}", path.display()))?;
+    }
     let html = format!(
         r#"<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>VisNav demo report</title>
@@ -237,7 +246,6 @@ pub fn write(
 "#,
         table = html_escape(table),
         precision = super::lander::plot(evaluation),
-        trajectory = traverse_svg(traverse, terrain),
         errors = fix_error_svg(traverse),
         nblobs = blobs.len(),
         traverse_json = html_escape(&traverse_json),
