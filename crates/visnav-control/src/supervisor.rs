@@ -1,6 +1,6 @@
 //! The rover's safety supervisor: safe mode (stop and report) when the lander's fixes are
-//! stale beyond a limit or the rover leaves the path's off-track margin; back to driving when
-//! a fresh fix puts it inside the margin again.
+//! stale beyond a limit, the rover leaves the path's off-track margin, or its local hazard
+//! sensor sees an obstacle closer than a limit; back to driving when all three clear.
 
 use serde::{Deserialize, Serialize};
 
@@ -20,6 +20,11 @@ pub enum SafeReason {
         /// Cross-track distance, metres.
         cross_track_m: f64,
     },
+    /// The local hazard sensor sees an obstacle ahead closer than the limit.
+    Hazard {
+        /// Its range, metres.
+        range_m: f64,
+    },
 }
 
 /// What the rover may do.
@@ -37,12 +42,17 @@ pub enum Mode {
 pub struct SupervisorConfig {
     /// A fix older than this stops the rover, ns (issue 6: stop within 1 s of the last fix).
     pub max_fix_age_ns: u64,
+    /// An obstacle ahead nearer than this stops the rover, metres.
+    pub min_hazard_range_m: f64,
 }
 
 impl Default for SupervisorConfig {
+    /// 0.8 s of fix age; 0.25 m to an obstacle (at 0.15 m/s, 1.7 s of driving, and more than a
+    /// 10 Hz control period of braking distance).
     fn default() -> Self {
         Self {
             max_fix_age_ns: 800_000_000,
+            min_hazard_range_m: 0.25,
         }
     }
 }
@@ -52,6 +62,7 @@ impl Default for SupervisorConfig {
 pub struct Supervisor {
     config: SupervisorConfig,
     last_fix_ns: Option<u64>,
+    hazard_range_m: Option<f64>,
     mode: Mode,
     /// Times the rover entered safe mode.
     pub safe_entries: u64,
@@ -63,6 +74,7 @@ impl Supervisor {
         Self {
             config,
             last_fix_ns: None,
+            hazard_range_m: None,
             mode: Mode::Safe(SafeReason::NoFix),
             safe_entries: 0,
         }
@@ -76,6 +88,12 @@ impl Supervisor {
         );
     }
 
+    /// The local hazard sensor's newest range to the nearest obstacle ahead, metres (`None`:
+    /// nothing in range). NaN counts as an obstacle at zero range (a sensor that cannot tell).
+    pub fn hazard_range(&mut self, range_m: Option<f64>) {
+        self.hazard_range_m = range_m.map(|r| if r.is_nan() { 0.0 } else { r });
+    }
+
     /// The mode at `now_ns` for the rover `cross_track_m` from a path with `margin_m`.
     pub fn evaluate(&mut self, now_ns: u64, cross_track_m: f64, margin_m: f64) -> Mode {
         let mode = match self.last_fix_ns {
@@ -83,6 +101,15 @@ impl Supervisor {
             Some(t) if now_ns.saturating_sub(t) > self.config.max_fix_age_ns => {
                 Mode::Safe(SafeReason::StaleFix {
                     age_ns: now_ns.saturating_sub(t),
+                })
+            }
+            Some(_)
+                if self
+                    .hazard_range_m
+                    .is_some_and(|r| r < self.config.min_hazard_range_m) =>
+            {
+                Mode::Safe(SafeReason::Hazard {
+                    range_m: self.hazard_range_m.unwrap_or(0.0),
                 })
             }
             // NaN cross-track (no path position) counts as off track.

@@ -197,3 +197,25 @@ fn leaving_the_margin_is_safe_mode_and_outliers_are_refused() {
     assert!(ekf.update(&nan).is_err());
     assert!(ekf.predict(f64::INFINITY, 0.0).is_err());
 }
+
+#[test]
+fn an_obstacle_close_ahead_is_safe_mode_until_it_clears() {
+    let mut sup = Supervisor::new(SupervisorConfig::default());
+    sup.fix_received(0);
+    sup.hazard_range(Some(1.0));
+    assert_eq!(sup.evaluate(1_000, 0.0, 0.3), Mode::Drive);
+    sup.hazard_range(Some(0.2));
+    assert_eq!(
+        sup.evaluate(2_000, 0.0, 0.3),
+        Mode::Safe(SafeReason::Hazard { range_m: 0.2 })
+    );
+    // A sensor that cannot tell (NaN) counts as an obstacle at zero range.
+    sup.hazard_range(Some(f64::NAN));
+    assert_eq!(
+        sup.evaluate(3_000, 0.0, 0.3),
+        Mode::Safe(SafeReason::Hazard { range_m: 0.0 })
+    );
+    sup.hazard_range(None);
+    assert_eq!(sup.evaluate(4_000, 0.0, 0.3), Mode::Drive);
+    assert_eq!(sup.safe_entries, 1);
+}

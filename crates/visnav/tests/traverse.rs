@@ -92,6 +92,50 @@ fn traverse_reaches_the_site_recordings_are_deterministic_and_replay_identically
 }
 
 #[test]
+fn a_rock_ground_control_does_not_know_of_stops_the_rover_before_it() {
+    use visnav::missions::traverse::Hazard;
+    let mut scenario = TraverseScenario {
+        duration_s: 30.0,
+        ..Default::default()
+    };
+    // On the first leg of the plan (start -> north of the first rock), unknown to the ground.
+    let (_, plan) = run_in_process(
+        &TraverseScenario {
+            duration_s: 0.0,
+            ..scenario.clone()
+        },
+        &RecordTo::default(),
+        |_| {},
+    )
+    .unwrap();
+    let (a, b) = (plan.plan.waypoints[0], plan.plan.waypoints[1]);
+    let on_path = a + (b - a) * 0.5;
+    scenario.unknown_hazards = vec![Hazard {
+        centre_m: [on_path.x, on_path.y],
+        radius_m: 0.15,
+    }];
+    let (r, _) = run_in_process(&scenario, &RecordTo::default(), |_| {}).unwrap();
+    assert!(
+        r.hazard_stop,
+        "no hazard stop; clearance {} m",
+        r.min_hazard_clearance_m
+    );
+    assert!(!r.arrived);
+    assert!(r.safe_mode_entries >= 1);
+    // It stopped short: sensor limit 0.25 m from its nose, 0.1 m ahead of the centre.
+    assert!(
+        r.min_hazard_clearance_m > 0.25,
+        "came within {} m of the unknown rock",
+        r.min_hazard_clearance_m
+    );
+    assert!(r.driven_m > 0.3, "drove {} m", r.driven_m);
+    eprintln!(
+        "unknown rock: hazard stop {:.3} m from its edge after {:.2} m",
+        r.min_hazard_clearance_m, r.driven_m
+    );
+}
+
+#[test]
 fn replay_of_a_corrupt_recording_is_a_clear_error() {
     let d = scratch("corrupt");
     std::fs::create_dir_all(&d).unwrap();

@@ -45,8 +45,10 @@ pub struct TraverseScenario {
     pub start: [f64; 3],
     /// The designated site, metres.
     pub goal_m: [f64; 2],
-    /// Known hazards.
+    /// Known hazards: designated to ground control, which plans around them.
     pub hazards: Vec<Hazard>,
+    /// Obstacles ground control does not know of: only the rover's hazard sensor sees them.
+    pub unknown_hazards: Vec<Hazard>,
     /// The rover's half-width plus a safety distance: hazards are inflated by it, metres.
     pub rover_radius_m: f64,
     /// How far the rover may leave the path, metres.
@@ -76,6 +78,7 @@ impl Default for TraverseScenario {
                     radius_m: 0.3,
                 },
             ],
+            unknown_hazards: Vec::new(),
             rover_radius_m: 0.25,
             off_track_margin_m: 0.3,
             slip: 0.1,
@@ -214,7 +217,13 @@ pub fn vehicle(scenario: &TraverseScenario) -> Result<RoverVehicleNode> {
         y_m: scenario.start[1],
         heading: scenario.start[2],
     };
-    RoverVehicleNode::new(params, start, scenario.seed ^ 0x0F)
+    let obstacles = scenario
+        .hazards
+        .iter()
+        .chain(&scenario.unknown_hazards)
+        .map(|h| (Vector2::from(h.centre_m), h.radius_m))
+        .collect();
+    Ok(RoverVehicleNode::new(params, start, scenario.seed ^ 0x0F)?.with_obstacles(obstacles))
 }
 
 /// The rover controller of `scenario`.
@@ -259,6 +268,8 @@ pub struct TraverseResult {
     pub min_hazard_clearance_m: f64,
     /// Times the rover entered safe mode after it first drove.
     pub safe_mode_entries: usize,
+    /// The rover reported a hazard stop (its sensor saw an obstacle close ahead).
+    pub hazard_stop: bool,
     /// Length of the planned path, metres.
     pub planned_length_m: f64,
     /// Distance the rover drove, metres (truth).
@@ -295,6 +306,7 @@ pub struct TraverseMonitor {
     safe: Option<bool>,
     drove: bool,
     safe_entries: usize,
+    hazard_stop: bool,
     max_cross_track_m: f64,
     planned_length_m: f64,
 }
@@ -319,6 +331,7 @@ impl TraverseMonitor {
             safe: None,
             drove: false,
             safe_entries: 0,
+            hazard_stop: false,
             max_cross_track_m: 0.0,
             planned_length_m: 0.0,
         })
@@ -368,6 +381,11 @@ impl TraverseMonitor {
                     self.fix_errors_m.push((p.x - tr.x_m).hypot(p.y - tr.y_m));
                 }
             }
+            (topics::ROVER_HEALTH, Message::Health(h))
+                if h.reason == visnav_bus::HealthReason::Hazard =>
+            {
+                self.hazard_stop = true;
+            }
             (topics::TELEMETRY, Message::Telemetry(tl)) => {
                 let t = self.t_s(tl.time_ns);
                 if let (Some(x), Some(y)) = (value(tl, "estimate_x_m"), value(tl, "estimate_y_m")) {
@@ -401,7 +419,12 @@ impl TraverseMonitor {
             .truth
             .iter()
             .flat_map(|p| {
-                self.scenario.hazards.iter().map(move |h| {
+                let all = self
+                    .scenario
+                    .hazards
+                    .iter()
+                    .chain(&self.scenario.unknown_hazards);
+                all.map(move |h| {
                     (Vector2::new(p.x_m, p.y_m) - Vector2::from(h.centre_m)).norm() - h.radius_m
                 })
             })
@@ -423,6 +446,7 @@ impl TraverseMonitor {
             max_cross_track_m: self.max_cross_track_m,
             min_hazard_clearance_m: min_clearance,
             safe_mode_entries: self.safe_entries,
+            hazard_stop: self.hazard_stop,
             planned_length_m: self.planned_length_m,
             driven_m: driven,
             truth: self.truth.clone(),

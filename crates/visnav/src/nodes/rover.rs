@@ -1,6 +1,7 @@
 //! The lander mission's rover node: follows its path by fusing the lander's fixes with wheel
-//! odometry (`visnav_control::ekf`), and stops and reports (safe mode) when fixes are stale or
-//! it leaves the path's off-track margin (`visnav_control::supervisor`).
+//! odometry (`visnav_control::ekf`), and stops and reports (safe mode) when fixes are stale, it
+//! leaves the path's off-track margin, or its hazard sensor sees an obstacle close ahead
+//! (`visnav_control::supervisor`).
 
 use super::topics;
 use nalgebra::{Isometry3, Matrix2, Matrix3, Point3, Vector2, Vector3};
@@ -231,6 +232,11 @@ impl RoverNode {
                 HealthReason::OffTrack,
                 format!("{cross_track_m:.2} m off the path"),
             ),
+            (Some(_), Mode::Safe(SafeReason::Hazard { range_m })) => (
+                NodeState::SafeMode,
+                HealthReason::Hazard,
+                format!("obstacle {range_m:.2} m ahead"),
+            ),
         }
     }
 
@@ -283,6 +289,7 @@ impl Node for RoverNode {
             topics::FIX.into(),
             topics::PATH.into(),
             topics::ODOMETRY.into(),
+            topics::HAZARD.into(),
         ]
     }
 
@@ -302,6 +309,11 @@ impl Node for RoverNode {
                 match message {
                     Message::PoseFix(fix) => self.on_fix(fix),
                     Message::Odometry(o) => self.on_odometry_message(o),
+                    Message::Telemetry(t) => {
+                        if let Some(v) = t.values.iter().find(|v| v.name == "hazard_range_m") {
+                            self.supervisor.hazard_range(Some(v.value));
+                        }
+                    }
                     Message::Path(p) => {
                         if let Err(e) = self.on_path(p) {
                             self.refused_messages += 1;

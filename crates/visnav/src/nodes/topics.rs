@@ -13,6 +13,9 @@ pub const GOAL: &str = "visnav/lander/rover1/goal";
 pub const ODOMETRY: &str = "visnav/lander/rover1/odometry";
 /// Rover controller -> rover vehicle: drive commands.
 pub const COMMAND: &str = "visnav/lander/rover1/command";
+/// Rover vehicle -> rover controller: the local hazard sensor's range to the nearest obstacle
+/// ahead (telemetry value `hazard_range_m`).
+pub const HAZARD: &str = "visnav/lander/rover1/hazard";
 /// Rover controller -> ground: estimate, mode, progress.
 pub const TELEMETRY: &str = "visnav/lander/rover1/telemetry";
 /// Rover controller -> ground: state (driving, safe mode and why).

@@ -1,12 +1,15 @@
 //! The simulated rover vehicle as a node: it applies the controller's drive commands to the
 //! simulator's differential-drive rover (`visnav_sim::vehicles::rover`, with slip, encoder
 //! quantisation and a biased, noisy gyro) and reports wheel odometry, as the rover's motor board
-//! would, and its true pose for the simulated lander camera and the evaluation.
+//! would, its local hazard sensor's range to the nearest obstacle ahead, and its true pose for
+//! the simulated lander camera and the evaluation.
 
 use super::topics;
+use nalgebra::Vector2;
 use visnav_bus::node::{Input, Node, NodeError, Output};
 use visnav_bus::{
     Actuation, ActuatorCommand, FixSource, Frame, Message, NodeId, Odometry, Orientation, PoseFix,
+    Telemetry, TelemetryValue,
 };
 use visnav_sim::rng::SimRng;
 use visnav_sim::vehicles::rover::{GroundPose, Rover, RoverParams};
@@ -15,6 +18,12 @@ use visnav_sim::vehicles::rover::{GroundPose, Rover, RoverParams};
 pub const VEHICLE_PERIOD_NS: u64 = 100_000_000;
 /// The vehicle's id on the bus (it runs in the rover's process, which sends as the rover).
 pub const VEHICLE_ID: NodeId = NodeId(3);
+/// The hazard sensor's reach, metres: it reports this when nothing is nearer.
+pub const HAZARD_SENSOR_RANGE_M: f64 = 1.0;
+/// The hazard sensor's half-angle, radians (a forward-looking rangefinder's cone).
+pub const HAZARD_SENSOR_HALF_ANGLE: f64 = 0.26;
+/// Where the hazard sensor sits ahead of the rover's centre, metres.
+pub const HAZARD_SENSOR_OFFSET_M: f64 = 0.1;
 
 /// The simulated rover.
 #[derive(Debug)]
@@ -27,6 +36,7 @@ pub struct RoverVehicleNode {
     distance_m: f64,
     yaw_m: f64,
     odometry_xy_m: [f64; 2],
+    obstacles: Vec<(Vector2<f64>, f64)>,
 }
 
 impl RoverVehicleNode {
@@ -41,7 +51,51 @@ impl RoverVehicleNode {
             distance_m: 0.0,
             yaw_m: 0.0,
             odometry_xy_m: [0.0; 2],
+            obstacles: Vec::new(),
         })
+    }
+
+    /// The obstacles its hazard sensor can see: discs `(centre, radius)` on the ground.
+    pub fn with_obstacles(mut self, obstacles: Vec<(Vector2<f64>, f64)>) -> Self {
+        self.obstacles = obstacles;
+        self
+    }
+
+    /// The hazard sensor's range to the nearest obstacle edge in its cone (rays every degree),
+    /// or [`HAZARD_SENSOR_RANGE_M`].
+    pub fn hazard_range_m(&self) -> f64 {
+        let p = self.rover.pose();
+        let nose = Vector2::new(
+            p.x_m + HAZARD_SENSOR_OFFSET_M * p.heading.cos(),
+            p.y_m + HAZARD_SENSOR_OFFSET_M * p.heading.sin(),
+        );
+        let mut best = HAZARD_SENSOR_RANGE_M;
+        let steps = (HAZARD_SENSOR_HALF_ANGLE.to_degrees().ceil()) as i32;
+        for k in -steps..=steps {
+            let a = p.heading + HAZARD_SENSOR_HALF_ANGLE * f64::from(k) / f64::from(steps.max(1));
+            let d = Vector2::new(a.cos(), a.sin());
+            for (c, r) in &self.obstacles {
+                // Ray nose + t d against the circle |x - c| = r: the nearest t >= 0.
+                let m = nose - c;
+                let b = m.dot(&d);
+                let disc = b * b - (m.norm_squared() - r * r);
+                if disc < 0.0 {
+                    continue;
+                }
+                let (near, far) = (-b - disc.sqrt(), -b + disc.sqrt());
+                let t = if near >= 0.0 {
+                    near
+                } else if far >= 0.0 {
+                    0.0 // the sensor is inside the obstacle
+                } else {
+                    continue; // behind
+                };
+                if t < best {
+                    best = t;
+                }
+            }
+        }
+        best
     }
 
     /// The true pose.
@@ -149,8 +203,46 @@ impl Node for RoverVehicleNode {
                     Message::PoseFix(self.truth(now_ns)),
                 ));
                 out.push(Output::new(topics::ODOMETRY, Message::Odometry(odometry)));
+                out.push(Output::new(
+                    topics::HAZARD,
+                    Message::Telemetry(Telemetry {
+                        time_ns: now_ns,
+                        values: vec![TelemetryValue {
+                            name: "hazard_range_m".to_owned(),
+                            value: self.hazard_range_m(),
+                        }],
+                    }),
+                ));
                 Ok(())
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_hazard_sensor_sees_the_nearest_edge_in_its_cone() {
+        let start = GroundPose {
+            x_m: 0.0,
+            y_m: 0.0,
+            heading: 0.0,
+        };
+        let v = RoverVehicleNode::new(RoverParams::default(), start, 1)
+            .unwrap()
+            .with_obstacles(vec![
+                (Vector2::new(0.8, 0.0), 0.15), // ahead: 0.8 - 0.1 - 0.15
+                (Vector2::new(0.3, 0.6), 0.1),  // off to the side, outside the cone
+                (Vector2::new(-0.5, 0.0), 0.2), // behind
+            ]);
+        assert!(
+            (v.hazard_range_m() - 0.55).abs() < 1e-9,
+            "{}",
+            v.hazard_range_m()
+        );
+        let clear = RoverVehicleNode::new(RoverParams::default(), start, 1).unwrap();
+        assert_eq!(clear.hazard_range_m(), HAZARD_SENSOR_RANGE_M);
     }
 }
