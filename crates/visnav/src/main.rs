@@ -79,9 +79,11 @@ fn run(cli: Cli) -> Result<()> {
 }
 
 fn init_logging(verbose: u8) {
+    // Zenoh's own warnings (its peer-mode caveats, e.g. about gossip being off on loopback
+    // meshes) are not the user's business unless asked for: -vv shows them.
     let default = match verbose {
-        0 => "warn",
-        1 => "info",
+        0 => "warn,zenoh=error",
+        1 => "info,zenoh=warn",
         2 => "debug",
         _ => "trace",
     };

@@ -426,3 +426,39 @@ fn a_partition_between_lander_and_rover_stops_the_rover_until_the_link_heals() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn demo_distributed_runs_the_traverse_as_processes_and_gets_there() {
+    let _one = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = scratch("demo");
+    let out = Command::new(env!("CARGO_BIN_EXE_visnav"))
+        .args(["demo", "--distributed", "--json", "--record"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(String::from_utf8_lossy(&out.stdout).trim()).unwrap();
+    let t = &v["missions"]["lander_traverse"];
+    assert_eq!(t["arrived"], true, "{v}");
+    assert!(t["traverse_fixes"].as_u64().unwrap() >= 60, "{v}");
+    assert!(t["min_hazard_clearance_m"].as_f64().unwrap() > 0.2, "{v}");
+    // Every process recorded, and the records replay.
+    for node in ["ground", "lander", "rover", "vehicle"] {
+        let out = Command::new(env!("CARGO_BIN_EXE_visnav"))
+            .arg("replay")
+            .arg(dir.join(format!("{node}.mcap")))
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{node}: {}",
+            String::from_utf8_lossy(&out.stdout)
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
