@@ -304,17 +304,19 @@ impl Node for RoverNode {
         out: &mut Vec<Output>,
     ) -> Result<(), NodeError> {
         match input {
-            Input::Message { message, .. } => {
+            Input::Message { topic, message, .. } => {
                 self.received += 1;
-                match message {
-                    Message::PoseFix(fix) => self.on_fix(fix),
-                    Message::Odometry(o) => self.on_odometry_message(o),
-                    Message::Telemetry(t) => {
+                // Each topic carries one kind: anything else (a misbehaving or foreign node) is
+                // refused and counted, whatever it says.
+                match (topic.as_str(), message) {
+                    (topics::FIX, Message::PoseFix(fix)) => self.on_fix(fix),
+                    (topics::ODOMETRY, Message::Odometry(o)) => self.on_odometry_message(o),
+                    (topics::HAZARD, Message::Telemetry(t)) => {
                         if let Some(v) = t.values.iter().find(|v| v.name == "hazard_range_m") {
                             self.supervisor.hazard_range(Some(v.value));
                         }
                     }
-                    Message::Path(p) => {
+                    (topics::PATH, Message::Path(p)) => {
                         if let Err(e) = self.on_path(p) {
                             self.refused_messages += 1;
                             return Err(NodeError::new("rover", format!("path refused: {e}")));
