@@ -8,6 +8,10 @@ use std::path::PathBuf;
 use visnav::missions::traverse;
 use visnav::missions::traverse::TraverseScenario;
 
+/// The rover's well-known loopback port; ground and lander use the next two.
+#[cfg(feature = "zenoh")]
+const WELL_KNOWN_PORT: u16 = 7450;
+
 /// Which node.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Which {
@@ -43,8 +47,10 @@ pub struct Args {
     #[arg(long)]
     pub scenario: Option<PathBuf>,
     /// Listen on this loopback TCP port (with --connect: explicit endpoints on 127.0.0.1, no
-    /// multicast). Without either, Zenoh's peer mode with multicast scouting finds the other
-    /// nodes on the machine or LAN with no configuration.
+    /// multicast). Without either, each node listens on its role's well-known loopback port
+    /// (rover 7450, ground 7451, lander 7452) and connects to the others', so the nodes of one
+    /// machine find each other with no configuration; Zenoh's multicast scouting adds peers on
+    /// the LAN where multicast works.
     #[arg(long)]
     pub listen: Option<u16>,
     /// Connect to these loopback TCP ports.
@@ -107,7 +113,22 @@ pub fn run(args: &Args) -> Result<()> {
     let nodes = nodes(args.which, &scenario)?;
     let config = match (&args.router, args.listen, args.connect.is_empty()) {
         (Some(r), _, _) => BusConfig::client(r),
-        (None, None, true) => BusConfig::default(),
+        (None, None, true) => {
+            let port = |w: Which| match w {
+                Which::Rover => WELL_KNOWN_PORT,
+                Which::Ground => WELL_KNOWN_PORT + 1,
+                Which::Lander => WELL_KNOWN_PORT + 2,
+            };
+            let others: Vec<u16> = [Which::Rover, Which::Ground, Which::Lander]
+                .into_iter()
+                .filter(|w| *w != args.which)
+                .map(port)
+                .collect();
+            BusConfig {
+                multicast_scouting: true,
+                ..BusConfig::loopback(port(args.which), &others)
+            }
+        }
         (None, listen, _) => BusConfig::loopback(listen.unwrap_or(0), &args.connect),
     };
     let id = nodes.last().map_or(visnav_bus::NodeId(0), |n| n.id());
