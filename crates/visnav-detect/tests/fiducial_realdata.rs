@@ -242,16 +242,20 @@ fn check_apriltag(found: &[Detection], expected: &[(u32, [[f64; 2]; 4])]) -> Tag
 /// so up to 0.7 px from the truth in AprilTag's convention; and on these photos
 /// AprilTag 3's own refined corners (its default) lie from them: corner RMS 0.45 px, per-tag
 /// worst corner median 0.50, 90th percentile 0.72, max 2.35 px, 24 of 44 tags within 0.5 px.
-/// Ours, measured: 45 of 47 found, corner RMS 0.52 px, per-tag worst median 0.55, 90th
+/// Ours, measured: 47 of 47 found, corner RMS 0.51 px, per-tag worst median 0.55, 90th
 /// percentile 1.02, max 3.2 px (the acute corner of a tag seen edge-on, 60 x 8 px, where a
 /// small error in a side's angle moves the intersection along it; AprilTag's own corners differ
-/// most there too), 19 of 45 within 0.5 px. So the "within 0.5 px of the reference" is below the reference's
-/// own error and is not asserted per corner; the figures are, with a little margin.
-/// Reference tags found (of 47), measured 45. AprilTag 3 finds 46 with the reference's settings
-/// (`quad_decimate` 1, no edge refinement), 44 with its default edge refinement. Our two misses
-/// are tags seen nearly edge-on, 10 px across: one has no quad candidate, the other's contour
-/// quad is 2.6 px off and reads 15 bits wrong.
-const RECALL_MIN: usize = 45;
+/// most there too), 20 of 47 within 0.5 px. So the "within 0.5 px of the reference" is
+/// below the reference's own error and is not asserted per corner; the figures are, with a
+/// little margin.
+/// Reference tags found (of 47), measured 47. AprilTag 3 finds 46 with the reference's settings
+/// (`quad_decimate` 1, no edge refinement), 44 with its default edge refinement. The box-mean
+/// pass alone finds 45: the other two are tags seen nearly edge-on, 10 px across, whose black
+/// ring joins a grey region under the 15 px box mean (33369213973 at (457, 341): a grey patch
+/// at its top-left corner, and the left side broken by blur; 34085369442 at (462, 279): the
+/// shadowed surface above it, one component 468 px wide); the tile pass (AprilTag 3's
+/// threshold, `DetectorConfig::tile_pass_max_side_px`) finds both.
+const RECALL_MIN: usize = 47;
 
 #[test]
 fn apriltag_photos_tag36h11() {

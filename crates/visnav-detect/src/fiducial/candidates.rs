@@ -1,7 +1,10 @@
 //! Quad candidates: adaptive threshold (box mean minus a constant, as OpenCV's
-//! `adaptiveThreshold`), 8-connected components of the dark pixels by run-length union-find,
+//! `adaptiveThreshold`; or AprilTag 3's tile extremes, [`super::tile_threshold`]), 8-connected
+//! components of the dark pixels by run-length union-find,
 //! the outer contour of each plausible component by Moore tracing, and a four-line fit of that
 //! contour.
+
+use super::tile_threshold::{TileRoi, TileScratch, tile_threshold};
 
 /// Scratch buffers reused between frames.
 #[derive(Debug, Default)]
@@ -14,6 +17,8 @@ pub(crate) struct CandidateScratch {
     row_start: Vec<u32>,
     contour: Vec<(i32, i32)>,
     stats: Vec<Stats>,
+    examined: Vec<[u32; 4]>,
+    tiles: TileScratch,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -39,14 +44,39 @@ struct Stats {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Quad {
     pub corners: [[f64; 2]; 4],
+    /// Its component's index in [`CandidateScratch::examined`].
+    pub component: u32,
+}
+
+impl CandidateScratch {
+    /// The bounding boxes (`[min_x, min_y, max_x, max_y]`, inclusive, level pixels) of the
+    /// last [`find_quads`] call's components that were large enough to be examined; a
+    /// [`Quad`]'s `component` indexes this.
+    pub(crate) fn examined(&self) -> &[[u32; 4]] {
+        &self.examined
+    }
+}
+
+/// How a level is binarised.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Threshold<'a> {
+    /// Box mean minus a constant: `window` px (odd), `constant` grey levels.
+    BoxMean { window: usize, constant: i32 },
+    /// AprilTag 3's tile extremes, undecided where they differ by less than `min_range`, and
+    /// outside `roi` (a [`TileRoi`]) when given.
+    TileExtremes {
+        min_range: u8,
+        roi: Option<&'a TileRoi>,
+    },
 }
 
 /// Limits for candidates at one pyramid level.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct CandidateLimits {
-    pub window: usize,
-    pub constant: i32,
+pub(crate) struct CandidateLimits<'a> {
+    pub threshold: Threshold<'a>,
     pub min_side_px: f64,
+    /// Components whose bounding box is longer than this (either side) are skipped.
+    pub max_side_px: f64,
 }
 
 fn find(parent: &mut [u32], mut i: u32) -> u32 {
@@ -71,14 +101,19 @@ pub(crate) fn find_quads(
     src: &[u8],
     w: usize,
     h: usize,
-    limits: CandidateLimits,
+    limits: CandidateLimits<'_>,
     s: &mut CandidateScratch,
     out: &mut Vec<Quad>,
 ) {
     if w < 8 || h < 8 || src.len() < w * h {
         return;
     }
-    threshold(src, w, h, limits, s);
+    match limits.threshold {
+        Threshold::BoxMean { window, constant } => threshold(src, w, h, window, constant, s),
+        Threshold::TileExtremes { min_range, roi } => {
+            tile_threshold(src, w, h, min_range, roi, &mut s.tiles, &mut s.binary);
+        }
+    }
     label(w, h, s);
     let CandidateScratch {
         binary,
@@ -86,8 +121,10 @@ pub(crate) fn find_quads(
         parent,
         contour,
         stats,
+        examined,
         ..
     } = s;
+    examined.clear();
     stats.clear();
     stats.resize(
         runs.len(),
@@ -122,6 +159,11 @@ pub(crate) fn find_quads(
         if bw.max(bh) < min_side || bw.min(bh) < min_side * 0.3 {
             continue;
         }
+        let component = examined.len() as u32;
+        examined.push([st.min_x, st.min_y, st.max_x, st.max_y]);
+        if bw.max(bh) > limits.max_side_px {
+            continue;
+        }
         // Touching the image border: the marker is cut, its outer contour is not its edge.
         if st.min_x == 0
             || st.min_y == 0
@@ -135,8 +177,8 @@ pub(crate) fn find_quads(
             continue;
         }
         trace(binary, w, h, st.first, contour);
-        if let Some(q) = fit_quad(contour, min_side) {
-            out.push(q);
+        if let Some(corners) = fit_quad(contour, min_side) {
+            out.push(Quad { corners, component });
         }
     }
 }
@@ -197,12 +239,19 @@ pub(crate) struct BoxRows<T> {
 /// `window x window` box around it, replicated border, minus the constant; the same rule as
 /// OpenCV's `adaptiveThreshold` with `ADAPTIVE_THRESH_MEAN_C` and `THRESH_BINARY_INV`, compared
 /// exactly as `p * area + C * area <= sum`).
-fn threshold(src: &[u8], w: usize, h: usize, limits: CandidateLimits, s: &mut CandidateScratch) {
-    let r = (limits.window / 2).max(1);
+fn threshold(
+    src: &[u8],
+    w: usize,
+    h: usize,
+    window: usize,
+    constant: i32,
+    s: &mut CandidateScratch,
+) {
+    let r = (window / 2).max(1);
     let win = 2 * r + 1;
     let area = (win * win) as u32;
     // A constant above 255 makes nothing dark, as 256 does; clamping keeps products small.
-    let c = limits.constant.clamp(0, 256) as u32;
+    let c = constant.clamp(0, 256) as u32;
     // Every element is overwritten below: grow without clearing.
     if s.binary.len() != w * h {
         s.binary.resize(w * h, 0);
@@ -515,7 +564,7 @@ fn dist2(a: (f64, f64), b: (f64, f64)) -> f64 {
 /// Four corners of a contour: the farthest point from the centroid, the farthest from that,
 /// then the farthest on either side of their diagonal; then a least-squares line per side and
 /// the lines' intersections. `None` when the contour is not a convex quadrilateral.
-fn fit_quad(contour: &[(i32, i32)], min_side: f64) -> Option<Quad> {
+fn fit_quad(contour: &[(i32, i32)], min_side: f64) -> Option<[[f64; 2]; 4]> {
     let n = contour.len();
     if n < 12 {
         return None;
@@ -638,7 +687,7 @@ fn fit_quad(contour: &[(i32, i32)], min_side: f64) -> Option<Quad> {
             return None;
         }
     }
-    Some(Quad { corners })
+    Some(corners)
 }
 
 /// Total-least-squares line `a x + b y + c = 0` (unit normal) from centred moments.
@@ -689,13 +738,8 @@ mod tests {
                 (31, -3),
                 (33, 12),
             ] {
-                let limits = CandidateLimits {
-                    window,
-                    constant,
-                    min_side_px: 10.0,
-                };
                 let mut s = CandidateScratch::default();
-                threshold(&src, w, h, limits, &mut s);
+                threshold(&src, w, h, window, constant, &mut s);
                 let r = (window / 2) as isize;
                 let area = ((2 * r + 1) * (2 * r + 1)) as u32;
                 let c = constant.max(0) as u32;

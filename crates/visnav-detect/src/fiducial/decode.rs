@@ -193,7 +193,15 @@ pub(crate) struct Decoded {
 }
 
 /// Decodes one candidate (corners in full-resolution pixels, clockwise; `level_scale` is the
-/// pyramid scale it was found at, which bounds the corner error).
+/// pyramid scale it was found at, which bounds the corner error). `retry_refined`: when a tiny
+/// full-resolution candidate does not decode, refine its corners and read it again (the tile
+/// pass skips that: its quads come from a threshold that follows the edges closely, both tags
+/// it recovers on the AprilTag photos decode at once, and the retry would cost every
+/// non-marker quad four refinement passes).
+#[allow(
+    clippy::too_many_arguments,
+    reason = "one call per candidate on the hot path; the image, dictionary and settings it reads"
+)]
 pub(crate) fn decode_candidate(
     src: &[u8],
     w: usize,
@@ -203,6 +211,7 @@ pub(crate) fn decode_candidate(
     dict: &Dictionary,
     max_hamming: u32,
     config: &DetectorConfig,
+    retry_refined: bool,
 ) -> Option<Decoded> {
     let n = dict.marker_size();
     let side = perimeter(&corners) / 4.0;
@@ -212,7 +221,12 @@ pub(crate) fn decode_candidate(
         .as_ref()
         .and_then(|r| dict.identify(r.code, max_hamming));
     let mut base = corners;
-    if matched.is_none() && cell < 5.0 && level_scale == 1.0 && config.refine_iterations > 0 {
+    if retry_refined
+        && matched.is_none()
+        && cell < 5.0
+        && level_scale == 1.0
+        && config.refine_iterations > 0
+    {
         // Tiny markers: contour corners may be too coarse to sample; refine then retry. One
         // pass first; when the border still reads wrong (no read at all), three passes from
         // the contour's corners (on the AprilTag photos one tag decodes only after one pass,

@@ -22,7 +22,11 @@
 //!    check, and decoding with the dictionary's error correction in all four rotations.
 //! 4. Corners refined on the full-resolution gradient: each edge is located to sub-pixel
 //!    precision and the edges are intersected (unbiased under symmetric blur).
-//! 5. Duplicates (the same marker at two levels) and nested candidates are dropped.
+//! 5. The tile pass (`tile_threshold` module): where a full-resolution component gave no
+//!    marker, AprilTag 3's threshold (the midpoint of the 4x4-tile neighbourhood's extremes)
+//!    and steps 2 and 3 again, for small high-contrast markers whose ring the box mean joined
+//!    to a shadow or broke.
+//! 6. Duplicates (the same marker at two levels) and nested candidates are dropped.
 //!
 //! # Example
 //! ```
@@ -56,11 +60,17 @@ mod candidates;
 mod decode;
 pub mod dictionary;
 mod refine;
+mod tile_threshold;
 
 pub use board::{BoardPoints, CharucoBoard, CharucoCorner, GridBoard};
 pub use dictionary::{Dictionary, Match};
 
-use candidates::{CandidateLimits, CandidateScratch, Quad};
+use candidates::{CandidateLimits, CandidateScratch, Quad, Threshold};
+use tile_threshold::TileRoi;
+
+/// The tile pass's region grows each box of a component without a marker by this much, so
+/// that the light side of the ring's outer edge is in it.
+const TILE_ROI_MARGIN_PX: u32 = 3;
 use visnav_image::ImageView;
 
 /// Everything that can go wrong in fiducial detection.
@@ -128,6 +138,13 @@ pub struct DetectorConfig {
     pub min_contrast: f64,
     /// Edge-fitting passes of the corner refinement (0 keeps the contour's corners).
     pub refine_iterations: usize,
+    /// The largest marker (bounding-box side, full-resolution pixels) that the second candidate
+    /// pass looks for; 0 turns the pass off. That pass thresholds the full-resolution image as
+    /// AprilTag 3 does (the midpoint of the 4x4-tile neighbourhood's extremes, tiles whose
+    /// extremes differ by less than `min_contrast` left undecided), which keeps a small
+    /// marker's black ring apart from a grey shadow beside it and closes a ring that blur
+    /// broke; it only adds markers the box-mean pass did not find.
+    pub tile_pass_max_side_px: f64,
 }
 
 impl Default for DetectorConfig {
@@ -141,6 +158,7 @@ impl Default for DetectorConfig {
             max_border_error_rate: 0.2,
             min_contrast: 12.0,
             refine_iterations: 3,
+            tile_pass_max_side_px: 48.0,
         }
     }
 }
@@ -172,6 +190,9 @@ impl DetectorConfig {
         }
         if self.refine_iterations > 10 {
             return bad("refine_iterations", "must be at most 10");
+        }
+        if !(self.tile_pass_max_side_px.is_finite() && self.tile_pass_max_side_px >= 0.0) {
+            return bad("tile_pass_max_side_px", "must be finite and non-negative");
         }
         Ok(())
     }
@@ -227,6 +248,12 @@ pub struct Detector {
     scratch: CandidateScratch,
     quads: Vec<Quad>,
     decoded: Vec<decode::Decoded>,
+    /// Per full-resolution component examined by the first pass: whether it gave a marker.
+    component_decoded: Vec<bool>,
+    /// Boxes of the full-resolution components that gave no marker.
+    level0_boxes: Vec<[u32; 4]>,
+    /// Where the tile pass looks.
+    tile_roi: TileRoi,
 }
 
 impl Detector {
@@ -243,6 +270,9 @@ impl Detector {
             scratch: CandidateScratch::default(),
             quads: Vec::new(),
             decoded: Vec::new(),
+            component_decoded: Vec::new(),
+            level0_boxes: Vec::new(),
+            tile_roi: TileRoi::default(),
         })
     }
 
@@ -294,7 +324,6 @@ impl Detector {
         self.decoded.clear();
         for (li, level) in self.levels.iter().enumerate() {
             let (w, h) = (level.width, level.height);
-            let scale = f64::from(1u32 << li);
             let min_side = if li == 0 {
                 self.config.min_side_px
             } else {
@@ -307,13 +336,22 @@ impl Detector {
                 w,
                 h,
                 CandidateLimits {
-                    window: self.config.threshold_window_px,
-                    constant: self.config.threshold_constant,
+                    threshold: Threshold::BoxMean {
+                        window: self.config.threshold_window_px,
+                        constant: self.config.threshold_constant,
+                    },
                     min_side_px: min_side,
+                    max_side_px: f64::INFINITY,
                 },
                 &mut self.scratch,
                 &mut self.quads,
             );
+            let scale = f64::from(1u32 << li);
+            if li == 0 {
+                self.component_decoded.clear();
+                self.component_decoded
+                    .resize(self.scratch.examined().len(), false);
+            }
             for q in &self.quads {
                 let mut corners = q.corners;
                 for c in &mut corners {
@@ -329,6 +367,93 @@ impl Detector {
                     &self.dictionary,
                     max_hamming,
                     &self.config,
+                    true,
+                ) {
+                    self.decoded.push(d);
+                    if li == 0
+                        && let Some(k) = self.component_decoded.get_mut(q.component as usize)
+                    {
+                        *k = true;
+                    }
+                }
+            }
+            if li == 0 {
+                self.level0_boxes.clear();
+                self.level0_boxes.extend(
+                    self.scratch
+                        .examined()
+                        .iter()
+                        .zip(&self.component_decoded)
+                        .filter_map(|(b, &done)| (!done).then_some(*b)),
+                );
+            }
+        }
+        // The tile pass looks only where a full-resolution component gave no marker (a small
+        // marker whose ring merged with a shadow or broke is part of one), except inside a
+        // marker found (its data cells).
+        // A component more than twice the largest marker of the pass in both directions (a
+        // dark surface, not a strip of shadow along a marker) is left out: it would bring most
+        // of its area into the pass (on singlemarkersoriginal.jpg, four of them cover most of
+        // the frame) for markers merged into it, which this pass does not try to recover.
+        self.tile_roi.reset(w0, h0);
+        let big = (2.0 * self.config.tile_pass_max_side_px) as u32;
+        for b in self
+            .level0_boxes
+            .iter()
+            .filter(|b| (b[2] - b[0]).min(b[3] - b[1]) < big)
+        {
+            let centre = [0.5 * f64::from(b[0] + b[2]), 0.5 * f64::from(b[1] + b[3])];
+            if !self
+                .decoded
+                .iter()
+                .any(|d| inside(&d.detection.corners, centre))
+            {
+                self.tile_roi.add_box(*b, TILE_ROI_MARGIN_PX);
+            }
+        }
+        if self.config.tile_pass_max_side_px >= self.config.min_side_px && !self.tile_roi.is_empty()
+        {
+            self.quads.clear();
+            candidates::find_quads(
+                full_px,
+                w0,
+                h0,
+                CandidateLimits {
+                    threshold: Threshold::TileExtremes {
+                        min_range: (4.0 * self.config.min_contrast).ceil().clamp(1.0, 255.0) as u8,
+                        roi: Some(&self.tile_roi),
+                    },
+                    min_side_px: self.config.min_side_px,
+                    max_side_px: self.config.tile_pass_max_side_px,
+                },
+                &mut self.scratch,
+                &mut self.quads,
+            );
+            let found = self.decoded.len();
+            for q in &self.quads {
+                // Only markers the first pass missed: a quad centred inside a decoded one is
+                // that marker again (or its data, which `dedup` would drop as nested), and
+                // decoding it again could only swap in coarser corners.
+                let centre = [
+                    q.corners.iter().map(|c| c[0]).sum::<f64>() / 4.0,
+                    q.corners.iter().map(|c| c[1]).sum::<f64>() / 4.0,
+                ];
+                if self.decoded[..found]
+                    .iter()
+                    .any(|d| inside(&d.detection.corners, centre))
+                {
+                    continue;
+                }
+                if let Some(d) = decode::decode_candidate(
+                    full_px,
+                    w0,
+                    h0,
+                    q.corners,
+                    1.0,
+                    &self.dictionary,
+                    max_hamming,
+                    &self.config,
+                    false,
                 ) {
                     self.decoded.push(d);
                 }
