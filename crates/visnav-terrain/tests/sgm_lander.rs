@@ -6,86 +6,14 @@
     reason = "test helpers outside #[test] functions"
 )]
 
-use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector2, Vector3};
+use nalgebra::{Point3, Vector2};
 use std::time::Instant;
-use visnav_geom::{RectifyOptions, StereoRig};
 use visnav_image::Image;
-use visnav_sim::scenario::{Mission, Scenario, Simulation};
-use visnav_terrain::{
-    ElevationMap, GridSpec, Sgm, SgmConfig, StereoRectifier, points_from_disparity,
-};
+use visnav_terrain::{ElevationMap, GridSpec, Sgm, SgmConfig, points_from_disparity};
 
-struct Pair {
-    left: Image<u8>,
-    right: Image<u8>,
-    rectifier: StereoRectifier,
-    world_from_rectified_left: Isometry3<f64>,
-    /// Ground-truth disparity of the ground plane per rectified left pixel (NaN where the ray
-    /// misses the ground or the point leaves the right image).
-    truth: Vec<f64>,
-}
-
-fn lander_pair() -> Pair {
-    let scenario = Scenario::default_for("lander").unwrap();
-    let Mission::Lander(lander) = &scenario.mission else {
-        panic!("not a lander scenario")
-    };
-    let head = lander.head.build().unwrap();
-    let mut sim = Simulation::new(&scenario).unwrap();
-    let frame = sim.step().unwrap().unwrap();
-    let view = |name: &str| {
-        frame
-            .views
-            .iter()
-            .find(|v| v.camera_name == name)
-            .unwrap()
-            .image
-            .clone()
-    };
-    let (raw_left, raw_right) = (view("left"), view("right"));
-    let rig = StereoRig {
-        left: head.left,
-        right: head.right,
-        right_from_left: head.world_from_right.inverse() * head.world_from_left,
-    };
-    let rectifier = StereoRectifier::new(&rig, &RectifyOptions::default()).unwrap();
-    let (mut left, mut right) = (Image::default(), Image::default());
-    rectifier
-        .rectify(&raw_left, &raw_right, &mut left, &mut right)
-        .unwrap();
-    let rect = *rectifier.rectification();
-    let r1 = UnitQuaternion::from_matrix(&rect.r1);
-    let world_from_rectified_left =
-        head.world_from_left * Isometry3::from_parts(Translation3::identity(), r1.inverse());
-    let k: Matrix3<f64> = rect.p1.fixed_view::<3, 3>(0, 0).into_owned();
-    let k_inv = k.try_inverse().unwrap();
-    let (w, h) = rect.new_size;
-    let mut truth = vec![f64::NAN; (w * h) as usize];
-    let origin = world_from_rectified_left.translation.vector;
-    for v in 0..h {
-        for u in 0..w {
-            let ray = k_inv * Vector3::new(f64::from(u), f64::from(v), 1.0);
-            let ray_world = world_from_rectified_left.rotation * ray;
-            if ray_world.z >= -1e-9 {
-                continue;
-            }
-            let t = -origin.z / ray_world.z;
-            let p = ray * t; // z = t: depth in the rectified frame
-            let pr = rect.p2 * p.push(1.0);
-            let ur = pr.x / pr.z;
-            if ur >= 0.0 && ur <= f64::from(w - 1) {
-                truth[(v * w + u) as usize] = f64::from(u) - ur;
-            }
-        }
-    }
-    Pair {
-        left,
-        right,
-        rectifier,
-        world_from_rectified_left,
-        truth,
-    }
-}
+#[path = "common/lander_pair.rs"]
+mod lander_pair;
+use lander_pair::lander_pair;
 
 #[test]
 fn sgm_on_the_lander_ground_matches_the_plane() {
