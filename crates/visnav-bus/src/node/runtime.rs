@@ -213,6 +213,19 @@ impl Runtime {
         }
     }
 
+    /// The slots subscribed to `topic`, except `origin` (a node does not hear itself).
+    fn subscribers_of(&self, topic: &str, origin: Option<usize>) -> Vec<usize> {
+        (0..self.slots.len())
+            .filter(|&j| {
+                Some(j) != origin
+                    && self.slots[j]
+                        .subscriptions
+                        .iter()
+                        .any(|s| key_matches(s, topic))
+            })
+            .collect()
+    }
+
     /// Hands `input` to slot `i` and queues what it sends.
     fn call(&mut self, i: usize, now_ns: u64, input: &Input) {
         let Some(slot) = self.slots.get_mut(i) else {
@@ -256,23 +269,12 @@ impl Runtime {
                 }
                 None => NodeId(0),
             };
+            let targets = self.subscribers_of(&output.topic, origin);
             let input = Input::Message {
                 topic: output.topic,
                 sender,
                 message: output.message,
             };
-            let Input::Message { topic, .. } = &input else {
-                continue;
-            };
-            let targets: Vec<usize> = (0..self.slots.len())
-                .filter(|&j| {
-                    Some(j) != origin
-                        && self.slots[j]
-                            .subscriptions
-                            .iter()
-                            .any(|s| key_matches(s, topic))
-                })
-                .collect();
             for j in targets {
                 self.call(j, now_ns, &input);
             }
@@ -291,14 +293,7 @@ impl Runtime {
         };
         self.stats.received += 1;
         observe(now_ns, topic, message);
-        let targets: Vec<usize> = (0..self.slots.len())
-            .filter(|&j| {
-                self.slots[j]
-                    .subscriptions
-                    .iter()
-                    .any(|s| key_matches(s, topic))
-            })
-            .collect();
+        let targets = self.subscribers_of(topic, None);
         for j in targets {
             self.call(j, now_ns, &input);
         }
@@ -431,7 +426,103 @@ impl Runtime {
 
 #[cfg(test)]
 mod tests {
+    use super::super::{NodeError, Output};
     use super::*;
+    use crate::{Telemetry, TelemetryValue};
+
+    /// Sends one telemetry on `out_topic` per tick (if `ticks`) and per message received
+    /// (if `echo`), and counts what it receives by sender.
+    struct Probe {
+        id: NodeId,
+        subs: Vec<String>,
+        out_topic: &'static str,
+        ticks: bool,
+        echo: bool,
+        heard: Vec<NodeId>,
+    }
+
+    fn telemetry(t: u64) -> Message {
+        Message::Telemetry(Telemetry {
+            time_ns: t,
+            values: vec![TelemetryValue {
+                name: "x".into(),
+                value: 1.0,
+            }],
+        })
+    }
+
+    impl Node for Probe {
+        fn name(&self) -> &str {
+            "probe"
+        }
+        fn id(&self) -> NodeId {
+            self.id
+        }
+        fn subscriptions(&self) -> Vec<String> {
+            self.subs.clone()
+        }
+        fn tick_period_ns(&self) -> u64 {
+            if self.ticks { 1_000 } else { 0 }
+        }
+        fn handle(
+            &mut self,
+            now_ns: u64,
+            input: &Input,
+            out: &mut Vec<Output>,
+        ) -> Result<(), NodeError> {
+            match input {
+                Input::Tick => out.push(Output::new(self.out_topic, telemetry(now_ns))),
+                Input::Message { sender, .. } => {
+                    self.heard.push(*sender);
+                    if self.echo {
+                        out.push(Output::new(self.out_topic, telemetry(now_ns)));
+                    }
+                }
+            }
+            Ok(())
+        }
+    }
+
+    fn probe(id: u16, subs: &[&str], out_topic: &'static str, ticks: bool, echo: bool) -> Probe {
+        Probe {
+            id: NodeId(id),
+            subs: subs.iter().map(|s| s.to_string()).collect(),
+            out_topic,
+            ticks,
+            echo,
+            heard: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn messages_reach_subscribers_but_not_their_sender() {
+        let mut rt = Runtime::new();
+        // A publishes on a/x and also subscribes to a/**; B subscribes to a/*.
+        rt.add(Box::new(probe(1, &["a/**"], "a/x", true, false)), None)
+            .unwrap();
+        rt.add(Box::new(probe(2, &["a/*"], "b/y", false, false)), None)
+            .unwrap();
+        let mut seen = Vec::new();
+        let stats = rt
+            .run_lockstep(0, 4_000, |t, topic, _| seen.push((t, topic.to_owned())))
+            .unwrap();
+        assert_eq!(seen.len(), 5, "{seen:?}"); // ticks at 0, 1, 2, 3, 4 us
+        assert_eq!(stats.sent, 5);
+        assert_eq!(stats.inputs, 5 + 5); // A's ticks, B's deliveries: A never hears itself
+        assert_eq!(stats.node_errors, 0);
+    }
+
+    #[test]
+    fn two_nodes_echoing_each_other_are_cut_off_not_looped_forever() {
+        let mut rt = Runtime::new();
+        rt.add(Box::new(probe(1, &["b"], "a", true, true)), None)
+            .unwrap();
+        rt.add(Box::new(probe(2, &["a"], "b", false, true)), None)
+            .unwrap();
+        let stats = rt.run_lockstep(0, 0, |_, _, _| {}).unwrap();
+        assert!(stats.cascade_drops > 0);
+        assert!(stats.sent as usize <= MAX_CASCADE + 2);
+    }
 
     #[test]
     fn key_expressions_match_like_zenoh() {
