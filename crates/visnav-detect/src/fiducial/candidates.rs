@@ -15,7 +15,12 @@ pub(crate) struct CandidateScratch {
     runs: Vec<Run>,
     parent: Vec<u32>,
     row_start: Vec<u32>,
+    /// One row of `binary` as bits (bit `x % 64` of word `x / 64`).
+    row_bits: Vec<u64>,
     contour: Vec<(i32, i32)>,
+    /// The contour as `f64` points, twice round (index `i` and `i + n` are the same point), so
+    /// that the quad fit walks stretches across the start without a modulo per point.
+    contour_f: Vec<[f64; 2]>,
     stats: Vec<Stats>,
     examined: Vec<[u32; 4]>,
     tiles: TileScratch,
@@ -108,18 +113,23 @@ pub(crate) fn find_quads(
     if w < 8 || h < 8 || src.len() < w * h {
         return;
     }
-    match limits.threshold {
-        Threshold::BoxMean { window, constant } => threshold(src, w, h, window, constant, s),
+    let spans = match limits.threshold {
+        Threshold::BoxMean { window, constant } => {
+            threshold(src, w, h, window, constant, s);
+            false
+        }
         Threshold::TileExtremes { min_range, roi } => {
             tile_threshold(src, w, h, min_range, roi, &mut s.tiles, &mut s.binary);
+            true
         }
-    }
-    label(w, h, s);
+    };
+    label(w, h, spans, s);
     let CandidateScratch {
         binary,
         runs,
         parent,
         contour,
+        contour_f,
         stats,
         examined,
         ..
@@ -138,9 +148,11 @@ pub(crate) fn find_quads(
             seen: false,
         },
     );
-    for (i, r) in runs.iter().enumerate() {
-        let root = find(parent, i as u32) as usize;
-        let st = &mut stats[root];
+    for (r, &root) in runs.iter().zip(parent.iter()) {
+        // `label` left every run's parent at its root.
+        let Some(st) = stats.get_mut(root as usize) else {
+            continue;
+        };
         if !st.seen {
             st.seen = true;
             st.first = (r.x0, r.y);
@@ -176,8 +188,8 @@ pub(crate) fn find_quads(
         if f64::from(st.area) < 0.12 * bw * bh {
             continue;
         }
-        trace(binary, w, h, st.first, contour);
-        if let Some(corners) = fit_quad(contour, min_side) {
+        trace(binary, w, st.first, contour);
+        if let Some(corners) = fit_quad(contour, contour_f, min_side) {
             out.push(Quad { corners, component });
         }
     }
@@ -418,63 +430,84 @@ fn threshold_rows<T: Acc, const WIN: usize>(
     }
 }
 
-/// The first index at or after `x` where `row` (bytes 0 or 1) differs from `value`, or the
-/// row's length: 32 bytes at a time through background (a fixed-size OR the compiler
-/// vectorizes), then 8 at a time, the first differing byte found from the word's trailing zeros.
-#[inline]
-fn run_end(row: &[u8], mut x: usize, value: u8) -> usize {
-    const ONES: u64 = 0x0101_0101_0101_0101;
-    if value == 0 {
-        while let Some(block) = row
-            .get(x..x + 32)
-            .and_then(|b| <&[u8; 32]>::try_from(b).ok())
-        {
-            if block.iter().fold(0u8, |a, &b| a | b) != 0 {
-                break;
-            }
-            x += 32;
+/// Packs a row of 0/1 bytes into bits (bit `x % 64` of word `x / 64` of the row, the bits past
+/// the row's end clear; `row` starts at a multiple of 64 pixels, `bits[0]` is its first word):
+/// eight bytes at a time, one multiply gathering the low bit of each byte into the
+/// top byte (byte `k`'s bit lands on bit `56 + k`; no other partial product reaches the top
+/// byte or carries into it).
+fn pack_row(row: &[u8], bits: &mut Vec<u64>) {
+    const GATHER: u64 = 0x0102_0408_1020_4080;
+    bits.clear();
+    let mut words = row.chunks_exact(64);
+    for chunk in &mut words {
+        // Background first: a fixed-size OR the compiler vectorizes.
+        if chunk.iter().fold(0u8, |a, &b| a | b) == 0 {
+            bits.push(0);
+            continue;
         }
-    }
-    let pattern = if value == 0 { 0 } else { ONES };
-    while let Some(v) = row
-        .get(x..x + 8)
-        .and_then(|b| <[u8; 8]>::try_from(b).ok())
-        .map(u64::from_le_bytes)
-    {
-        let d = v ^ pattern;
-        if d != 0 {
-            return x + (d.trailing_zeros() / 8) as usize;
+        let mut word = 0u64;
+        for (g, group) in chunk.chunks_exact(8).enumerate() {
+            let mut b = [0u8; 8];
+            b.copy_from_slice(group);
+            let v = u64::from_le_bytes(b) & 0x0101_0101_0101_0101;
+            word |= (v.wrapping_mul(GATHER) >> 56) << (8 * g);
         }
-        x += 8;
+        bits.push(word);
     }
-    while x < row.len() && row[x] == value {
-        x += 1;
+    let rest = words.remainder();
+    if !rest.is_empty() {
+        let mut word = 0u64;
+        for (x, &v) in rest.iter().enumerate() {
+            word |= u64::from(v & 1) << x;
+        }
+        bits.push(word);
     }
-    x
 }
 
-fn label(w: usize, h: usize, s: &mut CandidateScratch) {
+/// Runs of set pixels of one row (`bits` from [`pack_row`], `w` pixels): every change between
+/// neighbouring bits is a run's start or end, found from the word's trailing zeros.
+/// `x_base`: the column of `bits[0]`'s first bit.
+fn row_runs(bits: &[u64], x_base: u32, x_end: u32, y: u32, runs: &mut Vec<Run>) {
+    let mut open: Option<u32> = None;
+    let mut carry = 0u64;
+    for (wi, &word) in bits.iter().enumerate() {
+        let mut edges = word ^ ((word << 1) | carry);
+        carry = word >> 63;
+        let base = x_base + (wi * 64) as u32;
+        while edges != 0 {
+            let x = base + edges.trailing_zeros();
+            edges &= edges - 1;
+            match open.take() {
+                None => open = Some(x),
+                Some(x0) => runs.push(Run { y, x0, x1: x }),
+            }
+        }
+    }
+    if let Some(x0) = open {
+        runs.push(Run { y, x0, x1: x_end });
+    }
+}
+
+/// 8-connected components of `s.binary`'s set pixels: runs per row, union-find over runs that
+/// touch in consecutive rows, then every run's parent set to its root. `spans`: only the
+/// columns of the tile threshold's [`TileScratch::pixel_spans`] can be set.
+fn label(w: usize, h: usize, spans: bool, s: &mut CandidateScratch) {
     s.runs.clear();
     s.row_start.clear();
-    for y in 0..h {
+    for (y, row) in s.binary.chunks_exact(w).take(h).enumerate() {
         s.row_start.push(s.runs.len() as u32);
-        let row = &s.binary[y * w..(y + 1) * w];
-        let mut x = 0;
-        while x < w {
-            if row[x] == 0 {
-                x = run_end(row, x, 0);
-                if x >= w {
-                    break;
-                }
-            }
-            let x0 = x;
-            x = run_end(row, x, 1);
-            s.runs.push(Run {
-                y: y as u32,
-                x0: x0 as u32,
-                x1: x as u32,
-            });
+        let (x0, x1) = if spans {
+            let (a, b) = s.tiles.pixel_spans().get(y).copied().unwrap_or((0, 0));
+            // From the 64-pixel word holding the span's first column.
+            ((a as usize / 64) * 64, (b as usize).min(w))
+        } else {
+            (0, w)
+        };
+        if x0 >= x1 {
+            continue;
         }
+        pack_row(&row[x0..x1], &mut s.row_bits);
+        row_runs(&s.row_bits, x0 as u32, x1 as u32, y as u32, &mut s.runs);
     }
     s.row_start.push(s.runs.len() as u32);
     s.parent.clear();
@@ -496,11 +529,19 @@ fn label(w: usize, h: usize, s: &mut CandidateScratch) {
             }
         }
     }
+    // `union` links the higher root to the lower, so a run's parent precedes it: one pass in
+    // order leaves every parent at its root.
+    for i in 0..s.parent.len() {
+        let p = s.parent[i] as usize;
+        s.parent[i] = s.parent[p];
+    }
 }
 
 /// Moore-neighbour tracing of the outer boundary from the component's first pixel in raster
-/// order (its top-left-most pixel, which is on the outer boundary).
-fn trace(binary: &[u8], w: usize, h: usize, start: (u32, u32), contour: &mut Vec<(i32, i32)>) {
+/// order (its top-left-most pixel, which is on the outer boundary). The component must not
+/// touch the image border (`find_quads` skips those), so every neighbour examined is inside
+/// the image and is read by its index alone.
+fn trace(binary: &[u8], w: usize, start: (u32, u32), contour: &mut Vec<(i32, i32)>) {
     contour.clear();
     const DIRS: [(i32, i32); 8] = [
         (1, 0),
@@ -512,26 +553,23 @@ fn trace(binary: &[u8], w: usize, h: usize, start: (u32, u32), contour: &mut Vec
         (0, -1),
         (1, -1),
     ];
-    let is_set = |x: i32, y: i32| -> bool {
-        x >= 0
-            && y >= 0
-            && (x as usize) < w
-            && (y as usize) < h
-            && binary[y as usize * w + x as usize] != 0
-    };
+    let wi = w as isize;
+    let offsets: [isize; 8] = DIRS.map(|(dx, dy)| dy as isize * wi + dx as isize);
+    let is_set = |i: usize| binary.get(i).is_some_and(|&b| b != 0);
     let start = (start.0 as i32, start.1 as i32);
+    let start_i = start.1 as usize * w + start.0 as usize;
     let mut p = start;
+    let mut pi = start_i;
     // We entered the start pixel from the west (nothing to its left or above is set).
     let mut dir = 4usize; // the backtrack pixel: west of the start
-    let limit = 4 * (w + h) * 4;
+    let limit = 4 * (w + binary.len() / w.max(1)) * 4;
     contour.push(p);
     let mut start_dir: Option<usize> = None;
     for _ in 0..limit {
         let mut found = None;
         for k in 0..8 {
-            let d = (dir + k) % 8;
-            let (dx, dy) = DIRS[d];
-            if is_set(p.0 + dx, p.1 + dy) {
+            let d = (dir + k) & 7;
+            if is_set(pi.wrapping_add_signed(offsets[d])) {
                 found = Some(d);
                 break;
             }
@@ -539,7 +577,7 @@ fn trace(binary: &[u8], w: usize, h: usize, start: (u32, u32), contour: &mut Vec
         let Some(d) = found else {
             return; // isolated pixel
         };
-        if p == start {
+        if pi == start_i {
             match start_dir {
                 None => start_dir = Some(d),
                 Some(sd) if sd == d => {
@@ -551,6 +589,7 @@ fn trace(binary: &[u8], w: usize, h: usize, start: (u32, u32), contour: &mut Vec
         }
         let (dx, dy) = DIRS[d];
         p = (p.0 + dx, p.1 + dy);
+        pi = pi.wrapping_add_signed(offsets[d]);
         contour.push(p);
         // The next search starts at the last background pixel examined (the backtrack).
         dir = if d % 2 == 0 { (d + 6) % 8 } else { (d + 5) % 8 };
@@ -564,19 +603,28 @@ fn dist2(a: (f64, f64), b: (f64, f64)) -> f64 {
 /// Four corners of a contour: the farthest point from the centroid, the farthest from that,
 /// then the farthest on either side of their diagonal; then a least-squares line per side and
 /// the lines' intersections. `None` when the contour is not a convex quadrilateral.
-fn fit_quad(contour: &[(i32, i32)], min_side: f64) -> Option<[[f64; 2]; 4]> {
+fn fit_quad(
+    contour: &[(i32, i32)],
+    round: &mut Vec<[f64; 2]>,
+    min_side: f64,
+) -> Option<[[f64; 2]; 4]> {
     let n = contour.len();
     if n < 12 {
         return None;
     }
+    round.clear();
+    round.extend(contour.iter().map(|&(x, y)| [f64::from(x), f64::from(y)]));
+    round.extend_from_within(..);
+    let round = &round[..];
+    // Every index below is under 2 n (a stretch ends at most one turn past the first corner).
     let pts = |i: usize| -> (f64, f64) {
-        let (x, y) = contour[i % n];
-        (f64::from(x), f64::from(y))
+        let [x, y] = round[i];
+        (x, y)
     };
     let (mut cx, mut cy) = (0.0, 0.0);
-    for &(x, y) in contour {
-        cx += f64::from(x);
-        cy += f64::from(y);
+    for p in &round[..n] {
+        cx += p[0];
+        cy += p[1];
     }
     let c = (cx / n as f64, cy / n as f64);
     let far = |from: (f64, f64)| -> usize {
@@ -625,11 +673,13 @@ fn fit_quad(contour: &[(i32, i32)], min_side: f64) -> Option<[[f64; 2]; 4]> {
         let trim = (len / 8).max(1);
         // Least squares, then again without the points far from the first line: a notch
         // where blur broke the thin border must not tilt the side.
-        let fit = |keep: &dyn Fn((f64, f64)) -> bool| -> Option<([f64; 3], f64)> {
+        let dist = |l: &[f64; 3], p: (f64, f64)| (l[0] * p.0 + l[1] * p.1 + l[2]).abs();
+        // `near`: only the points within `tol` of this line.
+        let fit = |near: Option<&[f64; 3]>| -> Option<([f64; 3], f64)> {
             let (mut sx, mut sy, mut sxx, mut sxy, mut syy, mut m) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
             for i in s + trim..=e - trim {
                 let p = pts(i);
-                if !keep(p) {
+                if near.is_some_and(|l| dist(l, p) > tol) {
                     continue;
                 }
                 sx += p.0;
@@ -650,9 +700,8 @@ fn fit_quad(contour: &[(i32, i32)], min_side: f64) -> Option<[[f64; 2]; 4]> {
                 (line, m)
             })
         };
-        let dist = |l: &[f64; 3], p: (f64, f64)| (l[0] * p.0 + l[1] * p.1 + l[2]).abs();
-        let (first, _) = fit(&|_| true)?;
-        let (line, _) = fit(&|p| dist(&first, p) <= tol)?;
+        let (first, _) = fit(None)?;
+        let (line, _) = fit(Some(&first))?;
         // Nearly every point of the stretch must lie near the line: otherwise it is not a
         // quad side (a notch of up to a third of the side is tolerated; decoding rejects
         // what is not a marker).
@@ -670,9 +719,8 @@ fn fit_quad(contour: &[(i32, i32)], min_side: f64) -> Option<[[f64; 2]; 4]> {
     let cross = |o: [f64; 2], p: [f64; 2], q: [f64; 2]| {
         (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0])
     };
-    let signs: Vec<f64> = (0..4)
-        .map(|k| cross(corners[k], corners[(k + 1) % 4], corners[(k + 2) % 4]))
-        .collect();
+    let signs: [f64; 4] =
+        std::array::from_fn(|k| cross(corners[k], corners[(k + 1) % 4], corners[(k + 2) % 4]));
     let all_pos = signs.iter().all(|&s| s > 0.0);
     let all_neg = signs.iter().all(|&s| s < 0.0);
     if !(all_pos || all_neg) {
@@ -713,6 +761,47 @@ pub(crate) fn intersect(l1: &[f64; 3], l2: &[f64; 3]) -> Option<[f64; 2]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Runs from the packed bits against a byte-by-byte scan, for row lengths around the
+    /// 64-pixel word and spans that start mid-row.
+    #[test]
+    fn row_runs_match_byte_scan() {
+        let mut seed = 99u32;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            seed >> 24
+        };
+        let mut bits = Vec::new();
+        for w in [1usize, 7, 8, 63, 64, 65, 130, 640] {
+            for density in [0u32, 20, 128, 240, 256] {
+                let row: Vec<u8> = (0..w).map(|_| u8::from(rnd() < density)).collect();
+                for x0 in [0usize, 64, 128] {
+                    if x0 >= w {
+                        continue;
+                    }
+                    let mut want = Vec::new();
+                    let mut x = x0;
+                    while x < w {
+                        if row[x] == 0 {
+                            x += 1;
+                            continue;
+                        }
+                        let s = x;
+                        while x < w && row[x] != 0 {
+                            x += 1;
+                        }
+                        want.push((s as u32, x as u32));
+                    }
+                    let mut runs = Vec::new();
+                    pack_row(&row[x0..], &mut bits);
+                    row_runs(&bits, x0 as u32, w as u32, 3, &mut runs);
+                    let got: Vec<(u32, u32)> = runs.iter().map(|r| (r.x0, r.x1)).collect();
+                    assert_eq!(got, want, "w {w} density {density} from {x0}");
+                    assert!(runs.iter().all(|r| r.y == 3));
+                }
+            }
+        }
+    }
 
     /// The box filter against the definition (replicated border, exact integer comparison), for
     /// both accumulator widths and odd image sizes.
