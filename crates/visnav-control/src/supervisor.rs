@@ -94,6 +94,11 @@ impl Supervisor {
         self.hazard_range_m = range_m.map(|r| if r.is_nan() { 0.0 } else { r });
     }
 
+    /// The hazard sensor's newest range, metres.
+    pub fn last_hazard_range(&self) -> Option<f64> {
+        self.hazard_range_m
+    }
+
     /// The mode at `now_ns` for the rover `cross_track_m` from a path with `margin_m`.
     pub fn evaluate(&mut self, now_ns: u64, cross_track_m: f64, margin_m: f64) -> Mode {
         let mode = match self.last_fix_ns {

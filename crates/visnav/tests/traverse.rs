@@ -92,10 +92,10 @@ fn traverse_reaches_the_site_recordings_are_deterministic_and_replay_identically
 }
 
 #[test]
-fn a_rock_ground_control_does_not_know_of_stops_the_rover_before_it() {
+fn a_rock_ground_control_does_not_know_of_stops_the_rover_which_gets_a_new_path_around_it() {
     use visnav::missions::traverse::Hazard;
     let mut scenario = TraverseScenario {
-        duration_s: 30.0,
+        duration_s: 80.0,
         ..Default::default()
     };
     // On the first leg of the plan (start -> north of the first rock), unknown to the ground.
@@ -115,23 +115,32 @@ fn a_rock_ground_control_does_not_know_of_stops_the_rover_before_it() {
         radius_m: 0.15,
     }];
     let (r, _) = run_in_process(&scenario, &RecordTo::default(), |_| {}).unwrap();
-    assert!(
-        r.hazard_stop,
-        "no hazard stop; clearance {} m",
-        r.min_hazard_clearance_m
-    );
-    assert!(!r.arrived);
+    // The rover's rangefinder stopped it (limit 0.25 m from its nose, 0.1 m ahead of its
+    // centre); ground control marked the obstacle, planned around it, and the rover turned
+    // onto the new path and got to the site.
+    assert!(r.hazard_stop, "no hazard stop");
     assert!(r.safe_mode_entries >= 1);
-    // It stopped short: sensor limit 0.25 m from its nose, 0.1 m ahead of the centre.
     assert!(
         r.min_hazard_clearance_m > 0.25,
-        "came within {} m of the unknown rock",
+        "came within {} m of a rock",
         r.min_hazard_clearance_m
     );
-    assert!(r.driven_m > 0.3, "drove {} m", r.driven_m);
+    assert!(
+        r.arrived,
+        "ended {} m from the site; driven {} m; safe entries {}; last truth {:?}, estimate {:?}, fix {:?}, waypoints {:?}",
+        r.final_distance_to_goal_m,
+        r.driven_m,
+        r.safe_mode_entries,
+        r.truth.last(),
+        r.estimate.last(),
+        r.fix_track.last(),
+        r.waypoints
+    );
     eprintln!(
-        "unknown rock: hazard stop {:.3} m from its edge after {:.2} m",
-        r.min_hazard_clearance_m, r.driven_m
+        "unknown rock: closest {:.3} m from a rock's edge, arrived {:.3} m from the site after {:.1} s",
+        r.min_hazard_clearance_m,
+        r.final_distance_to_goal_m,
+        r.time_to_goal_s.unwrap_or(f64::NAN)
     );
 }
 

@@ -85,9 +85,8 @@ pub fn nodes(
     which: Which,
     scenario: &TraverseScenario,
 ) -> Result<Vec<Box<dyn visnav_bus::node::Node>>> {
-    use visnav::nodes::ground::GroundNode;
     Ok(match which {
-        Which::Ground => vec![Box::new(GroundNode::new(traverse::plan(scenario)?.plan))],
+        Which::Ground => vec![Box::new(traverse::ground(&traverse::plan(scenario)?))],
         Which::Lander => vec![Box::new(traverse::lander(scenario)?)],
         Which::Rover => vec![
             Box::new(traverse::vehicle(scenario)?),

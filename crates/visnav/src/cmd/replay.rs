@@ -32,9 +32,7 @@ pub fn run(args: &Args) -> Result<()> {
     };
     let scenario = super::node::scenario(args.scenario.as_deref())?;
     let mut node: Box<dyn Node> = match name.as_str() {
-        "ground" => Box::new(visnav::nodes::ground::GroundNode::new(
-            traverse::plan(&scenario)?.plan,
-        )),
+        "ground" => Box::new(traverse::ground(&traverse::plan(&scenario)?)),
         "lander" => Box::new(traverse::lander(&scenario)?),
         "rover" => Box::new(traverse::rover(&scenario)?),
         "vehicle" => Box::new(traverse::vehicle(&scenario)?),

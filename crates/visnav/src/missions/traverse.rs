@@ -201,6 +201,16 @@ pub fn plan(scenario: &TraverseScenario) -> Result<TerrainPlan> {
     })
 }
 
+/// Ground control for a plan: it also plans again around obstacles the rover reports.
+pub fn ground(terrain: &TerrainPlan) -> GroundNode {
+    GroundNode::new(terrain.plan.clone()).with_replanner(crate::nodes::ground::Replanner {
+        map: terrain.map.clone(),
+        config: PlannerConfig::default(),
+        reported_obstacle_radius_m: 0.2,
+        sensor_offset_m: crate::nodes::vehicle::HAZARD_SENSOR_OFFSET_M,
+    })
+}
+
 /// The lander's left camera in the world (how fixes become ground positions).
 pub fn world_from_left() -> Result<Isometry3<f64>> {
     Ok(StereoHeadParams::default().build()?.world_from_left)
@@ -491,7 +501,7 @@ pub fn run_in_process(
     let terrain = plan(scenario)?;
     let mut runtime = Runtime::new();
     let nodes: Vec<Box<dyn Node>> = vec![
-        Box::new(GroundNode::new(terrain.plan.clone())),
+        Box::new(ground(&terrain)),
         Box::new(vehicle(scenario)?),
         Box::new(lander(scenario)?),
         Box::new(rover(scenario)?),

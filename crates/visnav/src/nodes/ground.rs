@@ -2,6 +2,11 @@
 //! (`crate::missions::traverse::plan`: waypoints to the site around known hazards over the terrain
 //! map that the lander's stereo head builds), and watches the rover's health. It repeats the
 //! plan every second, so a rover that restarts, or joins late, gets it without asking.
+//!
+//! With a [`Replanner`] (the terrain map and the planner), a hazard stop the rover reports is a
+//! new obstacle: ground control marks it on the map where the rover's estimate and its hazard
+//! sensor's range put its near edge, plans again from the rover to the site, and sends the new
+//! path.
 
 use super::rover::HEALTH_PERIOD_NS;
 use super::topics;
@@ -28,10 +33,28 @@ pub struct GroundPlan {
     pub speed_m_per_s: f64,
 }
 
+/// What ground control needs to plan again.
+#[derive(Debug, Clone)]
+pub struct Replanner {
+    /// The terrain map with the known hazards, inflated by the rover's radius.
+    pub map: visnav_terrain::TraversabilityMap,
+    /// The planner's settings.
+    pub config: visnav_terrain::PlannerConfig,
+    /// The radius given to an obstacle the rover reports (its size is unknown), metres.
+    pub reported_obstacle_radius_m: f64,
+    /// Where the rover's hazard sensor sits ahead of its centre, metres.
+    pub sensor_offset_m: f64,
+}
+
 /// The ground-control node.
 #[derive(Debug)]
 pub struct GroundNode {
     plan: GroundPlan,
+    path_id: u32,
+    replanner: Option<Replanner>,
+    /// The rover's newest estimate `[x, y, heading]` and hazard range.
+    rover_estimate: Option<([f64; 3], f64)>,
+    reported: Vec<Vector2<f64>>,
     rover: Option<(NodeState, HealthReason, String)>,
     sent: u64,
     received: u64,
@@ -42,10 +65,68 @@ impl GroundNode {
     pub fn new(plan: GroundPlan) -> Self {
         Self {
             plan,
+            path_id: 1,
+            replanner: None,
+            rover_estimate: None,
+            reported: Vec::new(),
             rover: None,
             sent: 0,
             received: 0,
         }
+    }
+
+    /// Plans again around obstacles the rover reports.
+    pub fn with_replanner(mut self, replanner: Replanner) -> Self {
+        self.replanner = Some(replanner);
+        self
+    }
+
+    /// The obstacle a hazard stop reports, marked and planned around; `Ok(true)` if a new path
+    /// was made.
+    fn replan(&mut self) -> Result<bool, NodeError> {
+        let (Some(r), Some((est, range))) = (self.replanner.as_mut(), self.rover_estimate) else {
+            return Ok(false);
+        };
+        if range < 0.0 {
+            return Ok(false);
+        }
+        let dir = Vector2::new(est[2].cos(), est[2].sin());
+        let at = Vector2::new(est[0], est[1]);
+        let centre = at + dir * (r.sensor_offset_m + range + r.reported_obstacle_radius_m);
+        if self.reported.iter().any(|c| (c - centre).norm() < 0.2) {
+            return Ok(false); // already planned around
+        }
+        self.reported.push(centre);
+        r.map
+            .add_hazard_disc(centre, r.reported_obstacle_radius_m)
+            .map_err(|e| NodeError::new("ground", format!("marking the obstacle: {e}")))?;
+        // The rover stopped close to the obstacle, maybe inside its inflated zone on the map:
+        // plan from the nearest free point beside or behind it (the rover turns on the spot
+        // toward it, which takes its sensor off the obstacle, and drives there first).
+        let side = [90.0f64, -90.0, 120.0, -120.0, 150.0, -150.0, 180.0];
+        let from = (0..=20)
+            .flat_map(|k| {
+                side.iter().map(move |deg| {
+                    let a = est[2] + deg.to_radians();
+                    at + Vector2::new(a.cos(), a.sin()) * (0.05 * f64::from(k))
+                })
+            })
+            .find(|p| r.map.is_free(*p))
+            .ok_or_else(|| NodeError::new("ground", "no free ground beside the rover"))?;
+        let mut path = visnav_terrain::plan(&r.map, from, self.plan.goal_m, &r.config)
+            .map_err(|e| NodeError::new("ground", format!("replanning: {e}")))?;
+        if from != at {
+            path.waypoints.insert(0, at);
+        }
+        tracing::info!(
+            "ground: obstacle reported at ({:.2}, {:.2}); new path of {} waypoints",
+            centre.x,
+            centre.y,
+            path.waypoints.len()
+        );
+        self.plan.waypoints = path.waypoints;
+        self.path_id += 1;
+        Ok(true)
     }
 
     fn messages(&self, now_ns: u64, out: &mut Vec<Output>) {
@@ -59,7 +140,7 @@ impl GroundNode {
             arrival_radius_m: 0.1,
         };
         let path = Path {
-            path_id: 1,
+            path_id: self.path_id,
             goal_id: 1,
             issued_ns: now_ns,
             frame: Frame::World,
@@ -89,7 +170,7 @@ impl Node for GroundNode {
     }
 
     fn subscriptions(&self) -> Vec<String> {
-        vec![topics::ROVER_HEALTH.into()]
+        vec![topics::ROVER_HEALTH.into(), topics::TELEMETRY.into()]
     }
 
     fn tick_period_ns(&self) -> u64 {
@@ -110,19 +191,37 @@ impl Node for GroundNode {
     ) -> Result<(), NodeError> {
         match input {
             Input::Message {
+                message: Message::Telemetry(t),
+                ..
+            } => {
+                self.received += 1;
+                let get = |name: &str| t.values.iter().find(|v| v.name == name).map(|v| v.value);
+                if let (Some(x), Some(y), Some(h)) = (
+                    get("estimate_x_m"),
+                    get("estimate_y_m"),
+                    get("estimate_heading_rad"),
+                ) {
+                    self.rover_estimate = Some(([x, y, h], get("hazard_range_m").unwrap_or(-1.0)));
+                }
+            }
+            Input::Message {
                 message: Message::Health(h),
                 ..
             } => {
                 self.received += 1;
                 let now = (h.state, h.reason, h.detail.clone());
-                if self
+                let changed = self
                     .rover
                     .as_ref()
-                    .is_none_or(|r| (r.0, r.1) != (now.0, now.1))
-                {
+                    .is_none_or(|r| (r.0, r.1) != (now.0, now.1));
+                if changed {
                     tracing::info!("ground: rover {:?} ({:?}) {}", h.state, h.reason, h.detail);
                 }
                 self.rover = Some(now);
+                if h.reason == HealthReason::Hazard && self.replan()? {
+                    self.messages(now_ns, out);
+                    self.sent += out.len() as u64;
+                }
             }
             Input::Message { .. } => {}
             Input::Tick => {

@@ -12,7 +12,7 @@ use visnav_bus::{
 };
 use visnav_control::ekf::{EkfConfig, GroundFix, RoverEkf};
 use visnav_control::path::GroundPath;
-use visnav_control::supervisor::{Mode, Supervisor, SupervisorConfig};
+use visnav_control::supervisor::{Mode, SafeReason, Supervisor, SupervisorConfig};
 
 /// How long a drive command holds before the rover stops on its own, ns.
 pub const COMMAND_LIFETIME_NS: u64 = 200_000_000;
@@ -22,6 +22,11 @@ pub const ROVER_PERIOD_NS: u64 = 100_000_000;
 pub const HEALTH_PERIOD_NS: u64 = 1_000_000_000;
 /// The rover node's id on the bus.
 pub const ROVER_ID: NodeId = NodeId(3);
+/// How far along the path, beyond the nearest point, the rover aims, metres.
+pub const LOOKAHEAD_M: f64 = 0.3;
+/// Stopped before an obstacle, the rover turns on the spot toward its path when the path's
+/// direction is this far from its heading (the hazard sensor's half-angle and a margin).
+pub const HAZARD_TURN_MIN_ERROR_RAD: f64 = 0.4;
 
 /// The rover node.
 #[derive(Debug)]
@@ -181,19 +186,28 @@ impl RoverNode {
         let mode = self
             .supervisor
             .evaluate(now_ns, at.cross_track_m, path.off_track_margin_m);
+        let w = path.waypoints();
+        // Pure pursuit: aim at the point LOOKAHEAD_M further along the path than the nearest
+        // one (around corners too), so a cross-track error is steered out, not just held.
+        let target = point_along(w, at.along_m + LOOKAHEAD_M) - est.xy();
+        let err = (target.y.atan2(target.x) - est.z + std::f64::consts::PI)
+            .rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
         let actuation = match mode {
-            Mode::Drive if at.remaining_m > 0.05 => {
-                let w = path.waypoints();
-                let seg = w[(at.segment + 1).min(w.len() - 1)] - w[at.segment];
-                let ahead =
-                    est.xy() + seg.try_normalize(1e-12).unwrap_or_else(Vector2::zeros) * 0.3;
-                let target = ahead - est.xy();
-                let err = (target.y.atan2(target.x) - est.z + std::f64::consts::PI)
-                    .rem_euclid(std::f64::consts::TAU)
-                    - std::f64::consts::PI;
+            // Slower the more the path turns away; on the spot beyond a right angle.
+            Mode::Drive if at.remaining_m > 0.05 => Actuation::Drive {
+                forward_m_per_s: self.speed_m_s * err.cos().max(0.0),
+                yaw_rate_rad_per_s: (1.5 * err).clamp(-0.6, 0.6),
+            },
+            // Stopped before an obstacle, with a path (a new plan around it) that leads out of
+            // the hazard sensor's cone: turning on the spot is safe, and once the sensor looks
+            // past the obstacle the rover drives on.
+            Mode::Safe(SafeReason::Hazard { .. })
+                if err.abs() > HAZARD_TURN_MIN_ERROR_RAD && at.remaining_m > 0.05 =>
+            {
                 Actuation::Drive {
-                    forward_m_per_s: self.speed_m_s,
-                    yaw_rate_rad_per_s: 1.5 * err,
+                    forward_m_per_s: 0.0,
+                    yaw_rate_rad_per_s: (1.5 * err).clamp(-0.5, 0.5),
                 }
             }
             _ => Actuation::Stop,
@@ -206,10 +220,22 @@ impl RoverNode {
     }
 }
 
+/// The point `along_m` metres along the polyline `w` (clamped to its ends).
+fn point_along(w: &[Vector2<f64>], along_m: f64) -> Vector2<f64> {
+    let mut left = along_m.max(0.0);
+    for s in w.windows(2) {
+        let len = (s[1] - s[0]).norm();
+        if left <= len && len > 0.0 {
+            return s[0] + (s[1] - s[0]) * (left / len);
+        }
+        left -= len;
+    }
+    w.last().copied().unwrap_or_else(Vector2::zeros)
+}
+
 impl RoverNode {
     /// The state and reason to report.
     fn health_state(&self) -> (NodeState, HealthReason, String) {
-        use visnav_control::supervisor::SafeReason;
         match (&self.path, self.supervisor.mode()) {
             (None, _) => (
                 NodeState::Starting,
@@ -268,6 +294,10 @@ impl RoverNode {
                 value("remaining_m", remaining),
                 value("command_forward_m_per_s", v),
                 value("command_yaw_rate_rad_per_s", w),
+                value(
+                    "hazard_range_m",
+                    self.supervisor.last_hazard_range().unwrap_or(-1.0),
+                ),
                 value("fixes_used", self.fixes_used as f64),
                 value("fixes_refused", self.fixes_refused as f64),
             ],
