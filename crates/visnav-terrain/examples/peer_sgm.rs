@@ -11,7 +11,10 @@
 )]
 
 #[path = "../tests/common/lander_pair.rs"]
-#[allow(dead_code, reason = "the test uses the whole pair; this driver not the world pose")]
+#[allow(
+    dead_code,
+    reason = "the test uses the whole pair; this driver not the world pose"
+)]
 mod lander_pair;
 
 use std::io::Write;
