@@ -17,10 +17,11 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 
 import cv2
 import numpy as np
+
+import peer_common
 
 SEED = 7
 N = 1000
@@ -29,13 +30,7 @@ CALLS = 200
 
 
 def best_ns(fn, repeats=REPEATS, calls=CALLS):
-    best = float("inf")
-    for _ in range(repeats):
-        t0 = time.perf_counter_ns()
-        for _ in range(calls):
-            fn()
-        best = min(best, (time.perf_counter_ns() - t0) / calls)
-    return best
+    return peer_common.best_ns(fn, repeats, calls)
 
 
 def make_inputs(rng):
@@ -102,8 +97,7 @@ def time_opencv(inp):
     }
 
 
-def fmt(ns):
-    return f"{ns / 1000:.1f} us" if ns >= 1000 else f"{ns:.0f} ns"
+fmt = peer_common.fmt_ns
 
 
 def main():

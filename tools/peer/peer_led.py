@@ -24,28 +24,18 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 
 import cv2
 import numpy as np
 
+import peer_common
+
 
 def median_ns(fn, budget_s=0.5, min_repeats=101):
-    for _ in range(20):
-        fn()
-    samples = []
-    start = time.perf_counter()
-    while (time.perf_counter() - start < budget_s or len(samples) < min_repeats) \
-            and len(samples) < 100000:
-        t = time.perf_counter_ns()
-        fn()
-        samples.append(time.perf_counter_ns() - t)
-    samples.sort()
-    return samples[len(samples) // 2]
+    return peer_common.median_ns(fn, budget_s, min_repeats, warmup=20)
 
 
-def fmt(ns):
-    return f"{ns / 1000:.1f} µs"
+fmt = peer_common.fmt_us
 
 
 def main():

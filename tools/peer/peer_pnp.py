@@ -24,10 +24,11 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 
 import cv2
 import numpy as np
+
+import peer_common
 
 SEED = 11
 REPEATS = 7
@@ -40,13 +41,7 @@ D = np.array([-0.26637260909660682, -0.038588898922304653, 0.0017831947042852964
 
 
 def best_ns(fn, repeats=REPEATS, calls=CALLS):
-    best = float("inf")
-    for _ in range(repeats):
-        t0 = time.perf_counter_ns()
-        for _ in range(calls):
-            fn()
-        best = min(best, (time.perf_counter_ns() - t0) / calls)
-    return best
+    return peer_common.best_ns(fn, repeats, calls)
 
 
 def make_sets(rng):
@@ -72,8 +67,7 @@ def rms_px(obj, px, r, t):
     return float(np.sqrt(np.mean(np.sum(d * d, axis=1))))
 
 
-def fmt(ns):
-    return f"{ns / 1000:.1f} us" if ns >= 1000 else f"{ns:.0f} ns"
+fmt = peer_common.fmt_ns
 
 
 def main():

@@ -8,23 +8,14 @@
 //! Reads `DIR/inputs.json` and prints one JSON object per operation:
 //! `{"op": NAME, "n": POINTS, "ns_per_call": BEST, "check": CHECKSUM}`.
 
+#[path = "../../../tools/peer/peer_harness.rs"]
+mod peer_harness;
 use nalgebra::{Matrix3, Matrix3x4, Point2, Point3, Vector3};
+use peer_harness::{Res, camera, f64s, time};
 use serde_json::{Value, json};
-use std::hint::black_box;
-use std::time::Instant;
 use visnav_geom::rectify::{RectifyOptions, stereo_rectify};
 use visnav_geom::undistort::undistort_points_opencv;
-use visnav_geom::{CameraModel, Distortion, Intrinsics, StereoRig, triangulate_points};
-
-type Res<T> = Result<T, Box<dyn std::error::Error>>;
-
-fn f64s(v: &Value) -> Res<Vec<f64>> {
-    v.as_array()
-        .ok_or("expected an array")?
-        .iter()
-        .map(|x| x.as_f64().ok_or_else(|| "expected a number".into()))
-        .collect()
-}
+use visnav_geom::{StereoRig, triangulate_points};
 
 fn pts2(v: &Value) -> Res<Vec<Point2<f64>>> {
     v.as_array()
@@ -46,32 +37,6 @@ fn pts3(v: &Value) -> Res<Vec<Point3<f64>>> {
             Ok(Point3::from_slice(p.get(..3).ok_or("xyz")?))
         })
         .collect()
-}
-
-fn camera(c: &Value) -> Res<CameraModel> {
-    let k: [f64; 9] = f64s(&c["K"])?
-        .try_into()
-        .map_err(|_| "K must have 9 entries")?;
-    let size = |key: &str| -> Res<u32> { Ok(u32::try_from(c[key].as_u64().ok_or("size")?)?) };
-    Ok(CameraModel::new(
-        size("width")?,
-        size("height")?,
-        Intrinsics::from_matrix_rows(&k)?,
-        Distortion::from_opencv(&f64s(&c["D"])?)?,
-    )?)
-}
-
-/// Best time per call over `repeats` rounds of `calls` calls, nanoseconds.
-fn time<T>(repeats: usize, calls: usize, mut f: impl FnMut() -> T) -> f64 {
-    let mut best = f64::INFINITY;
-    for _ in 0..repeats {
-        let t0 = Instant::now();
-        for _ in 0..calls {
-            black_box(f());
-        }
-        best = best.min(t0.elapsed().as_nanos() as f64 / calls as f64);
-    }
-    best
 }
 
 fn main() -> Res<()> {

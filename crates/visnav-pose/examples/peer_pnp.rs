@@ -9,21 +9,12 @@
 //! and prints one JSON object per set and method:
 //! `{"set", "method": "epnp" | "solve_pnp", "n", "ns_per_call", "rms_px", "rvec", "tvec"}`.
 
+#[path = "../../../tools/peer/peer_harness.rs"]
+mod peer_harness;
+use peer_harness::{Res, camera, f64s, time};
 use serde_json::{Value, json};
-use std::hint::black_box;
-use std::time::Instant;
-use visnav_geom::{CameraModel, Distortion, Intrinsics};
+
 use visnav_pose::pnp::{PnpConfig, epnp, solve_pnp};
-
-type Res<T> = Result<T, Box<dyn std::error::Error>>;
-
-fn f64s(v: &Value) -> Res<Vec<f64>> {
-    v.as_array()
-        .ok_or("expected an array")?
-        .iter()
-        .map(|x| x.as_f64().ok_or_else(|| "expected a number".into()))
-        .collect()
-}
 
 fn arrays<const N: usize>(v: &Value) -> Res<Vec<[f64; N]>> {
     v.as_array()
@@ -35,32 +26,6 @@ fn arrays<const N: usize>(v: &Value) -> Res<Vec<[f64; N]>> {
                 .map_err(|_| format!("expected {N} numbers").into())
         })
         .collect()
-}
-
-fn camera(c: &Value) -> Res<CameraModel> {
-    let k: [f64; 9] = f64s(&c["K"])?
-        .try_into()
-        .map_err(|_| "K must have 9 entries")?;
-    let size = |key: &str| -> Res<u32> { Ok(u32::try_from(c[key].as_u64().ok_or("size")?)?) };
-    Ok(CameraModel::new(
-        size("width")?,
-        size("height")?,
-        Intrinsics::from_matrix_rows(&k)?,
-        Distortion::from_opencv(&f64s(&c["D"])?)?,
-    )?)
-}
-
-/// Best time per call over `repeats` rounds of `calls` calls, nanoseconds.
-fn time<T>(repeats: usize, calls: usize, mut f: impl FnMut() -> T) -> f64 {
-    let mut best = f64::INFINITY;
-    for _ in 0..repeats {
-        let t0 = Instant::now();
-        for _ in 0..calls {
-            black_box(f());
-        }
-        best = best.min(t0.elapsed().as_nanos() as f64 / calls as f64);
-    }
-    best
 }
 
 fn main() -> Res<()> {

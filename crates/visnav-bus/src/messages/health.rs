@@ -125,6 +125,25 @@ pub struct Telemetry {
 }
 
 impl Telemetry {
+    /// Telemetry of named values at `time_ns`.
+    pub fn from_values(time_ns: u64, values: &[(&str, f64)]) -> Self {
+        Self {
+            time_ns,
+            values: values
+                .iter()
+                .map(|(name, value)| TelemetryValue {
+                    name: (*name).to_owned(),
+                    value: *value,
+                })
+                .collect(),
+        }
+    }
+
+    /// The first value named `name`.
+    pub fn value(&self, name: &str) -> Option<f64> {
+        self.values.iter().find(|v| v.name == name).map(|v| v.value)
+    }
+
     /// Checks every field.
     pub fn validate(&self) -> Result<(), InvalidValue> {
         if self.values.len() > MAX_TELEMETRY_VALUES {

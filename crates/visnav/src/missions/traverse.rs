@@ -321,10 +321,6 @@ pub struct TraverseMonitor {
     planned_length_m: f64,
 }
 
-fn value(t: &visnav_bus::Telemetry, name: &str) -> Option<f64> {
-    t.values.iter().find(|v| v.name == name).map(|v| v.value)
-}
-
 impl TraverseMonitor {
     /// A monitor for `scenario`.
     pub fn new(scenario: &TraverseScenario) -> Result<Self> {
@@ -398,15 +394,15 @@ impl TraverseMonitor {
             }
             (topics::TELEMETRY, Message::Telemetry(tl)) => {
                 let t = self.t_s(tl.time_ns);
-                if let (Some(x), Some(y)) = (value(tl, "estimate_x_m"), value(tl, "estimate_y_m")) {
+                if let (Some(x), Some(y)) = (tl.value("estimate_x_m"), tl.value("estimate_y_m")) {
                     self.estimate.push(TrackPoint {
                         t_s: t,
                         x_m: x,
                         y_m: y,
                     });
                 }
-                let safe = value(tl, "safe_mode").is_some_and(|v| v > 0.5);
-                let driving = value(tl, "command_forward_m_per_s").is_some_and(|v| v > 0.0);
+                let safe = tl.value("safe_mode").is_some_and(|v| v > 0.5);
+                let driving = tl.value("command_forward_m_per_s").is_some_and(|v| v > 0.0);
                 if driving {
                     self.drove = true;
                 }

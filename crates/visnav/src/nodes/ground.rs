@@ -13,8 +13,7 @@ use super::topics;
 use nalgebra::Vector2;
 use visnav_bus::node::{Input, Node, NodeError, Output};
 use visnav_bus::{
-    Frame, GoalDesignation, GoalTarget, Health, HealthReason, Message, NodeId, NodeState, Path,
-    Waypoint,
+    Frame, GoalDesignation, GoalTarget, HealthReason, Message, NodeId, NodeState, Path, Waypoint,
 };
 
 /// The ground node's id on the bus.
@@ -195,13 +194,13 @@ impl Node for GroundNode {
                 ..
             } => {
                 self.received += 1;
-                let get = |name: &str| t.values.iter().find(|v| v.name == name).map(|v| v.value);
                 if let (Some(x), Some(y), Some(h)) = (
-                    get("estimate_x_m"),
-                    get("estimate_y_m"),
-                    get("estimate_heading_rad"),
+                    t.value("estimate_x_m"),
+                    t.value("estimate_y_m"),
+                    t.value("estimate_heading_rad"),
                 ) {
-                    self.rover_estimate = Some(([x, y, h], get("hazard_range_m").unwrap_or(-1.0)));
+                    self.rover_estimate =
+                        Some(([x, y, h], t.value("hazard_range_m").unwrap_or(-1.0)));
                 }
             }
             Input::Message {
@@ -230,18 +229,17 @@ impl Node for GroundNode {
                     Some((s, r, _)) => format!("rover {s:?} ({r:?})"),
                     None => "no word from the rover".to_owned(),
                 };
-                out.push(Output::new(
+                out.push(super::health(
                     topics::GROUND_HEALTH,
-                    Message::Health(Health {
-                        time_ns: now_ns,
-                        state: NodeState::Running,
-                        reason: HealthReason::Nominal,
-                        packets_sent: self.sent,
-                        packets_received: self.received,
-                        packets_dropped: 0,
-                        packets_rejected: 0,
-                        detail,
-                    }),
+                    now_ns,
+                    NodeState::Running,
+                    HealthReason::Nominal,
+                    super::Counts {
+                        sent: self.sent,
+                        received: self.received,
+                        rejected: 0,
+                    },
+                    &detail,
                 ));
                 self.sent += out.len() as u64;
             }

@@ -12,7 +12,7 @@ use crate::missions::lander::{LanderLocalizer, SimulatedLander, calibration_with
 use nalgebra::Vector3;
 use std::time::Duration;
 use visnav_bus::node::{Input, Node, NodeError, Output};
-use visnav_bus::{Health, HealthReason, Message, NodeId, NodeState, Orientation, PoseFix};
+use visnav_bus::{HealthReason, Message, NodeId, NodeState, Orientation, PoseFix};
 use visnav_pose::constellation::LineConstellation;
 
 /// The lander's fix period, ns (2 Hz: the supervisor's 0.8 s staleness limit must exceed it).
@@ -153,26 +153,17 @@ impl Node for LanderNode {
                         detail.push_str("; last: ");
                         detail.push_str(&self.last_error);
                     }
-                    let detail: String = detail
-                        .chars()
-                        .filter(|c| !c.is_control())
-                        .scan(0usize, |n, c| {
-                            *n += c.len_utf8();
-                            (*n <= visnav_bus::MAX_DETAIL_BYTES).then_some(c)
-                        })
-                        .collect();
-                    out.push(Output::new(
+                    out.push(super::health(
                         topics::LANDER_HEALTH,
-                        Message::Health(Health {
-                            time_ns: now_ns,
-                            state: NodeState::Running,
-                            reason: HealthReason::Nominal,
-                            packets_sent: self.sent,
-                            packets_received: self.received,
-                            packets_dropped: 0,
-                            packets_rejected: 0,
-                            detail,
-                        }),
+                        now_ns,
+                        NodeState::Running,
+                        HealthReason::Nominal,
+                        super::Counts {
+                            sent: self.sent,
+                            received: self.received,
+                            rejected: 0,
+                        },
+                        &detail,
                     ));
                 }
                 self.sent += out.len() as u64;

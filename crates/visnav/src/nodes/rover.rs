@@ -7,8 +7,8 @@ use super::topics;
 use nalgebra::{Isometry3, Matrix2, Matrix3, Point3, Vector2, Vector3};
 use visnav_bus::node::{Input, Node, NodeError, Output};
 use visnav_bus::{
-    Actuation, ActuatorCommand, Health, HealthReason, Message, NodeId, NodeState, Odometry,
-    Orientation, Path, PoseFix, Telemetry, TelemetryValue,
+    Actuation, ActuatorCommand, HealthReason, Message, NodeId, NodeState, Odometry, Orientation,
+    Path, PoseFix, Telemetry,
 };
 use visnav_control::ekf::{EkfConfig, GroundFix, RoverEkf};
 use visnav_control::path::GroundPath;
@@ -279,29 +279,27 @@ impl RoverNode {
             } => (forward_m_per_s, yaw_rate_rad_per_s),
             _ => (0.0, 0.0),
         };
-        let value = |name: &str, value: f64| TelemetryValue {
-            name: name.to_owned(),
-            value: if value.is_finite() { value } else { -1.0 },
-        };
-        Telemetry {
-            time_ns: now_ns,
-            values: vec![
-                value("estimate_x_m", est.x),
-                value("estimate_y_m", est.y),
-                value("estimate_heading_rad", est.z),
-                value("safe_mode", f64::from(u8::from(self.mode() != Mode::Drive))),
-                value("cross_track_m", cross),
-                value("remaining_m", remaining),
-                value("command_forward_m_per_s", v),
-                value("command_yaw_rate_rad_per_s", w),
-                value(
+        // Telemetry carries finite numbers: "none" (no path, no sensor reading) is -1.
+        let finite = |v: f64| if v.is_finite() { v } else { -1.0 };
+        Telemetry::from_values(
+            now_ns,
+            &[
+                ("estimate_x_m", est.x),
+                ("estimate_y_m", est.y),
+                ("estimate_heading_rad", est.z),
+                ("safe_mode", f64::from(u8::from(self.mode() != Mode::Drive))),
+                ("cross_track_m", finite(cross)),
+                ("remaining_m", finite(remaining)),
+                ("command_forward_m_per_s", v),
+                ("command_yaw_rate_rad_per_s", w),
+                (
                     "hazard_range_m",
-                    self.supervisor.last_hazard_range().unwrap_or(-1.0),
+                    self.supervisor.last_hazard_range().map_or(-1.0, finite),
                 ),
-                value("fixes_used", self.fixes_used as f64),
-                value("fixes_refused", self.fixes_refused as f64),
+                ("fixes_used", self.fixes_used as f64),
+                ("fixes_refused", self.fixes_refused as f64),
             ],
-        }
+        )
     }
 }
 
@@ -342,8 +340,8 @@ impl Node for RoverNode {
                     (topics::FIX, Message::PoseFix(fix)) => self.on_fix(fix),
                     (topics::ODOMETRY, Message::Odometry(o)) => self.on_odometry_message(o),
                     (topics::HAZARD, Message::Telemetry(t)) => {
-                        if let Some(v) = t.values.iter().find(|v| v.name == "hazard_range_m") {
-                            self.supervisor.hazard_range(Some(v.value));
+                        if let Some(range) = t.value("hazard_range_m") {
+                            self.supervisor.hazard_range(Some(range));
                         }
                     }
                     (topics::PATH, Message::Path(p)) => {
@@ -379,18 +377,17 @@ impl Node for RoverNode {
                     }
                     self.last_health_ns = Some(now_ns);
                     self.last_reported = Some((state, reason));
-                    out.push(Output::new(
+                    out.push(super::health(
                         topics::ROVER_HEALTH,
-                        Message::Health(Health {
-                            time_ns: now_ns,
-                            state,
-                            reason,
-                            packets_sent: self.sent,
-                            packets_received: self.received,
-                            packets_dropped: 0,
-                            packets_rejected: self.refused_messages,
-                            detail,
-                        }),
+                        now_ns,
+                        state,
+                        reason,
+                        super::Counts {
+                            sent: self.sent,
+                            received: self.received,
+                            rejected: self.refused_messages,
+                        },
+                        &detail,
                     ));
                 }
                 self.sent += out.len() as u64;

@@ -9,7 +9,7 @@ use nalgebra::Vector2;
 use visnav_bus::node::{Input, Node, NodeError, Output};
 use visnav_bus::{
     Actuation, ActuatorCommand, FixSource, Frame, Message, NodeId, Odometry, Orientation, PoseFix,
-    Telemetry, TelemetryValue,
+    Telemetry,
 };
 use visnav_sim::rng::SimRng;
 use visnav_sim::vehicles::rover::{GroundPose, Rover, RoverParams};
@@ -205,13 +205,10 @@ impl Node for RoverVehicleNode {
                 out.push(Output::new(topics::ODOMETRY, Message::Odometry(odometry)));
                 out.push(Output::new(
                     topics::HAZARD,
-                    Message::Telemetry(Telemetry {
-                        time_ns: now_ns,
-                        values: vec![TelemetryValue {
-                            name: "hazard_range_m".to_owned(),
-                            value: self.hazard_range_m(),
-                        }],
-                    }),
+                    Message::Telemetry(Telemetry::from_values(
+                        now_ns,
+                        &[("hazard_range_m", self.hazard_range_m())],
+                    )),
                 ));
                 Ok(())
             }
