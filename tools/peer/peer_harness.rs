@@ -1,5 +1,6 @@
 //! Shared by the Rust halves of the peer harnesses (`crates/*/examples/peer_*.rs`, each includes
-//! this file with `#[path]`): reading the JSON inputs the Python half wrote, and timing.
+//! this file with `#[path]`, and each uses part of it): reading the JSON inputs the Python
+//! half wrote, and timing.
 
 use serde_json::Value;
 use std::hint::black_box;
@@ -30,6 +31,23 @@ pub fn camera(c: &Value) -> Res<CameraModel> {
         Intrinsics::from_matrix_rows(&k)?,
         Distortion::from_opencv(&f64s(&c["D"])?)?,
     )?)
+}
+
+/// Median time of single calls after `warmup` calls, sampled for at least 0.5 s and 101 calls,
+/// nanoseconds.
+pub fn median_ns(warmup: usize, mut f: impl FnMut()) -> u64 {
+    for _ in 0..warmup {
+        f();
+    }
+    let mut samples = Vec::new();
+    let start = Instant::now();
+    while start.elapsed().as_secs_f64() < 0.5 || samples.len() < 101 {
+        let t = Instant::now();
+        f();
+        samples.push(t.elapsed().as_nanos() as u64);
+    }
+    samples.sort_unstable();
+    samples[samples.len() / 2]
 }
 
 /// Best time per call over `repeats` rounds of `calls` calls, nanoseconds.

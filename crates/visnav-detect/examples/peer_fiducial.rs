@@ -16,92 +16,18 @@
     reason = "a command-line harness: a failure should stop it with the message"
 )]
 
+#[path = "../../../tools/peer/peer_harness.rs"]
+#[allow(dead_code, reason = "each peer driver uses part of the shared harness")]
+mod peer_harness;
+use peer_harness::median_ns;
 use std::path::Path;
-use std::sync::Arc;
-use std::time::Instant;
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use visnav_detect::fiducial::{Detector, DetectorConfig, Dictionary};
-use visnav_geom::{CameraModel, Distortion, Intrinsics};
-use visnav_image::{Image, load_gray_u8, save_u8};
-use visnav_sim::patterns;
-use visnav_sim::render::{RenderConfig, Renderer, Scene, TexturedQuad};
-use visnav_sim::rng::SimRng;
-use visnav_sim::sensor::SensorConfig;
+use visnav_image::{load_gray_u8, save_u8};
 
-fn sim_frame(with_marker: bool) -> Image<u8> {
-    let dict = Dictionary::predefined("DICT_6X6_250").unwrap();
-    let (texture, cells) = patterns::marker_texture(&dict.bits(23).unwrap(), 6, 1, 1).unwrap();
-    let side = 0.07 * texture.width() as f64 / cells as f64;
-    let facing = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
-    let quads = if with_marker {
-        vec![TexturedQuad {
-            name: "m".into(),
-            world_from_quad: Isometry3::from_parts(
-                Translation3::new(0.05, 0.02, 0.6),
-                UnitQuaternion::from_euler_angles(0.2, 0.5, 0.3) * facing,
-            ),
-            size_m: [side, side],
-            texture: Arc::new(texture),
-            keypoints_m: vec![],
-            marker_id: Some(23),
-        }]
-    } else {
-        vec![]
-    };
-    let scene = Scene {
-        sky: 0.45,
-        illumination: 1.0,
-        ir_leak: 1.0,
-        quads,
-        ..Scene::default()
-    };
-    let k = Intrinsics {
-        fx: 612.0,
-        fy: 612.0,
-        cx: 319.5,
-        cy: 239.5,
-        skew: 0.0,
-    };
-    let cam = CameraModel::new(640, 480, k, Distortion::default()).unwrap();
-    let sensor = SensorConfig {
-        read_noise_e: 200.0,
-        defocus_sigma_px: 0.5,
-        ..SensorConfig::default()
-    };
-    let mut r = Renderer::new(
-        cam,
-        RenderConfig {
-            sensor,
-            ..RenderConfig::default()
-        },
-    )
-    .unwrap();
-    let mut img = Image::new(640, 480, 1).unwrap();
-    r.render_u8(
-        &scene,
-        &Isometry3::identity(),
-        &mut SimRng::new(5),
-        &mut img,
-    )
-    .unwrap();
-    img
-}
-
-fn median_ns(mut f: impl FnMut()) -> u64 {
-    for _ in 0..20 {
-        f();
-    }
-    let mut samples = Vec::new();
-    let start = Instant::now();
-    while start.elapsed().as_secs_f64() < 0.5 || samples.len() < 101 {
-        let t = Instant::now();
-        f();
-        samples.push(t.elapsed().as_nanos() as u64);
-    }
-    samples.sort_unstable();
-    samples[samples.len() / 2]
-}
+#[path = "../benches/support/follow_frame.rs"]
+mod follow_frame;
+use follow_frame::sim_frame;
 
 fn main() {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
@@ -137,7 +63,7 @@ fn main() {
             eprintln!("{path}: {} found", out.len());
             continue;
         }
-        let ns = median_ns(|| {
+        let ns = median_ns(20, || {
             det.detect_into(std::hint::black_box(&img.view()), &mut out)
                 .unwrap();
         });

@@ -12,8 +12,11 @@
     reason = "a command-line harness: a failure should stop it with the message"
 )]
 
+#[path = "../../../tools/peer/peer_harness.rs"]
+#[allow(dead_code, reason = "each peer driver uses part of the shared harness")]
+mod peer_harness;
+use peer_harness::median_ns;
 use std::path::Path;
-use std::time::Instant;
 use visnav_detect::led::{Config, LedDetector};
 use visnav_image::{load_gray_u8, save_u8};
 use visnav_sim::scenario::{Scenario, Simulation};
@@ -33,21 +36,6 @@ fn write(dir: &Path) {
     save_u8(dir.join("ir.png"), &ir.views[0].image.view()).unwrap();
 }
 
-fn median_ns(mut f: impl FnMut()) -> u64 {
-    for _ in 0..50 {
-        f();
-    }
-    let mut samples = Vec::new();
-    let start = Instant::now();
-    while start.elapsed().as_secs_f64() < 0.5 || samples.len() < 101 {
-        let t = Instant::now();
-        f();
-        samples.push(t.elapsed().as_nanos() as u64);
-    }
-    samples.sort_unstable();
-    samples[samples.len() / 2]
-}
-
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.as_slice() {
@@ -57,7 +45,7 @@ fn main() {
             let on = load_gray_u8(dir.join("on.png")).unwrap();
             let off = load_gray_u8(dir.join("off.png")).unwrap();
             let mut detector = LedDetector::new(Config::default()).unwrap();
-            let ns = median_ns(|| {
+            let ns = median_ns(50, || {
                 let found = detector
                     .detect_differential(&on.view(), &off.view())
                     .unwrap();
@@ -69,7 +57,7 @@ fn main() {
             let blobs: Vec<[f64; 2]> = found.blobs.iter().map(|b| b.centroid_px).collect();
             let threshold = found.diagnostics.threshold;
             let ir = load_gray_u8(dir.join("ir.png")).unwrap();
-            let ir_ns = median_ns(|| {
+            let ir_ns = median_ns(50, || {
                 let found = detector.detect_ir(&ir.view()).unwrap();
                 std::hint::black_box(found.blobs.len());
             });

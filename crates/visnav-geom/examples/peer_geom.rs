@@ -9,6 +9,7 @@
 //! `{"op": NAME, "n": POINTS, "ns_per_call": BEST, "check": CHECKSUM}`.
 
 #[path = "../../../tools/peer/peer_harness.rs"]
+#[allow(dead_code, reason = "each peer driver uses part of the shared harness")]
 mod peer_harness;
 use nalgebra::{Matrix3, Matrix3x4, Point2, Point3, Vector3};
 use peer_harness::{Res, camera, f64s, time};

@@ -10,6 +10,7 @@
 //! `{"set", "method": "epnp" | "solve_pnp", "n", "ns_per_call", "rms_px", "rvec", "tvec"}`.
 
 #[path = "../../../tools/peer/peer_harness.rs"]
+#[allow(dead_code, reason = "each peer driver uses part of the shared harness")]
 mod peer_harness;
 use peer_harness::{Res, camera, f64s, time};
 use serde_json::{Value, json};

@@ -44,13 +44,7 @@ fn bench(c: &mut Criterion) {
         ),
         (
             "480x640_d208_sparse7x7_box3",
-            SgmConfig {
-                census_stride: 3,
-                smooth_radius: 3,
-                p1: 10,
-                p2: 120,
-                ..SgmConfig::with_range(16, 208).unwrap()
-            },
+            SgmConfig::sparse_census(16, 208).unwrap(),
         ),
     ] {
         let mut sgm = Sgm::new(config, w, h).unwrap();

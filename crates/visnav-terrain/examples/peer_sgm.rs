@@ -40,13 +40,7 @@ fn main() {
     write_f32(&dir.join("truth.f32"), pair.truth.iter().map(|&d| d as f32));
     let roi = pair.rectifier.rectification().roi1;
     // The settings ground control uses (crates/visnav/src/missions/traverse.rs).
-    let config = SgmConfig {
-        census_stride: 3,
-        smooth_radius: 3,
-        p1: 10,
-        p2: 120,
-        ..SgmConfig::with_range(16, 208).unwrap()
-    };
+    let config = SgmConfig::sparse_census(16, 208).unwrap();
     let meta = serde_json::json!({
         "width": w, "height": h, "min_disparity": 16, "num_disparities": 208,
         "roi": [roi.x, roi.y, roi.width, roi.height],

@@ -3,7 +3,9 @@
 //! and the reprojection of a disparity image through `Q` (`cv2.reprojectImageTo3D`).
 
 use crate::TerrainError;
-use nalgebra::{Matrix3, Matrix4, Point2, Point3, Vector4};
+use nalgebra::{
+    Isometry3, Matrix3, Matrix4, Point2, Point3, Translation3, UnitQuaternion, Vector4,
+};
 use visnav_geom::{
     RectifyOptions, StereoRectification, StereoRig, init_undistort_rectify_map, stereo_rectify,
 };
@@ -46,6 +48,15 @@ impl StereoRectifier {
     /// The rectification (`R1`, `R2`, `P1`, `P2`, `Q`, valid rectangles).
     pub fn rectification(&self) -> &StereoRectification {
         &self.rectification
+    }
+
+    /// The left camera's frame from the rectified left camera's (the inverse of `R1`): a point
+    /// of `points_from_disparity` in the left camera frame is `left_from_rectified_left * p`.
+    pub fn left_from_rectified_left(&self) -> Isometry3<f64> {
+        Isometry3::from_parts(
+            Translation3::identity(),
+            UnitQuaternion::from_matrix(&self.rectification.r1).inverse(),
+        )
     }
 
     /// Rectified image size, pixels.

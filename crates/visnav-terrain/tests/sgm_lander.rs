@@ -39,13 +39,7 @@ fn sgm_on_the_lander_ground_matches_the_plane() {
     // pixels (stride 3) find the texture that a dense 7x7 census on the noisy pixels misses
     // (measured: median error 1.2 px dense, 0.6 px sparse). The range covers the truth's
     // 31..212 px.
-    let config = SgmConfig {
-        census_stride: 3,
-        smooth_radius: 3,
-        p1: 10,
-        p2: 120,
-        ..SgmConfig::with_range(16, 208).unwrap()
-    };
+    let config = SgmConfig::sparse_census(16, 208).unwrap();
     let mut sgm = Sgm::new(config, w, h).unwrap();
     let mut disparity = Image::default();
     let t0 = Instant::now();

@@ -92,7 +92,8 @@ pub struct Runtime {
     slots: Vec<Slot>,
     transport: Option<Box<dyn Transport>>,
     stats: RuntimeStats,
-    queue: VecDeque<(Option<usize>, Output)>,
+    /// Outputs waiting for delivery, with the slot that sent each.
+    queue: VecDeque<(usize, Output)>,
     out: Vec<Output>,
 }
 
@@ -238,9 +239,17 @@ impl Runtime {
             self.stats.node_errors += 1;
             tracing::warn!("{e}");
         }
+        self.queue_outputs(i, now_ns);
+    }
+
+    /// Records what slot `i` just put in `self.out` and queues it for delivery.
+    fn queue_outputs(&mut self, i: usize, now_ns: u64) {
+        let Some(slot) = self.slots.get_mut(i) else {
+            return;
+        };
         for o in self.out.drain(..) {
             Self::record(&mut self.stats, slot, |r| r.output(now_ns, &o));
-            self.queue.push_back((Some(i), o));
+            self.queue.push_back((i, o));
         }
     }
 
@@ -256,20 +265,15 @@ impl Runtime {
                 break;
             }
             observe(now_ns, &output.topic, &output.message);
-            let sender = match origin {
-                Some(i) => {
-                    self.stats.sent += 1;
-                    if let Some(t) = self.transport.as_mut()
-                        && let Err(e) = t.publish(&output.topic, &output.message)
-                    {
-                        self.stats.transport_errors += 1;
-                        tracing::warn!("publishing {}: {e}", output.topic);
-                    }
-                    self.slots.get(i).map_or(NodeId(0), |s| s.node.id())
-                }
-                None => NodeId(0),
-            };
-            let targets = self.subscribers_of(&output.topic, origin);
+            self.stats.sent += 1;
+            if let Some(t) = self.transport.as_mut()
+                && let Err(e) = t.publish(&output.topic, &output.message)
+            {
+                self.stats.transport_errors += 1;
+                tracing::warn!("publishing {}: {e}", output.topic);
+            }
+            let sender = self.slots.get(origin).map_or(NodeId(0), |s| s.node.id());
+            let targets = self.subscribers_of(&output.topic, Some(origin));
             let input = Input::Message {
                 topic: output.topic,
                 sender,
@@ -311,10 +315,7 @@ impl Runtime {
             self.out.clear();
             slot.node.start(now_ns, &mut self.out)?;
             slot.next_tick_ns = now_ns;
-            for o in self.out.drain(..) {
-                Self::record(&mut self.stats, slot, |r| r.output(now_ns, &o));
-                self.queue.push_back((Some(i), o));
-            }
+            self.queue_outputs(i, now_ns);
         }
         self.drain(now_ns, observe);
         Ok(())
@@ -328,11 +329,10 @@ impl Runtime {
                 self.stats.node_errors += 1;
                 tracing::warn!("{e}");
             }
-            for o in self.out.drain(..) {
-                Self::record(&mut self.stats, slot, |r| r.output(now_ns, &o));
-                self.queue.push_back((Some(i), o));
+            self.queue_outputs(i, now_ns);
+            if let Some(slot) = self.slots.get_mut(i) {
+                Self::record(&mut self.stats, slot, |r| r.stop(now_ns));
             }
-            Self::record(&mut self.stats, slot, |r| r.stop(now_ns));
         }
         self.drain(now_ns, observe);
     }

@@ -7,7 +7,7 @@
 use super::{body_from_camera, centred_camera};
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::{Deserialize, Serialize};
-use visnav_geom::{CameraModel, Distortion, GeomError};
+use visnav_geom::{CameraModel, Distortion, GeomError, StereoRig};
 
 /// The stereo head's geometry.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -58,6 +58,17 @@ pub struct StereoHead {
     pub world_from_left: Isometry3<f64>,
     /// Right camera pose in the world.
     pub world_from_right: Isometry3<f64>,
+}
+
+impl StereoHead {
+    /// The head as a stereo rig (its true calibration).
+    pub fn rig(&self) -> StereoRig {
+        StereoRig {
+            left: self.left,
+            right: self.right,
+            right_from_left: self.world_from_right.inverse() * self.world_from_left,
+        }
+    }
 }
 
 impl StereoHeadParams {

@@ -1,8 +1,8 @@
 //! The lander scenario's rectified stereo pair of the flat regolith ground and its exact
 //! disparity, shared by the `sgm_lander` test and the `peer_sgm` example.
 
-use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
-use visnav_geom::{RectifyOptions, StereoRig};
+use nalgebra::{Isometry3, Matrix3, Vector3};
+use visnav_geom::RectifyOptions;
 use visnav_image::Image;
 use visnav_sim::scenario::{Mission, Scenario, Simulation};
 use visnav_terrain::StereoRectifier;
@@ -39,20 +39,13 @@ pub fn lander_pair() -> Pair {
             .clone()
     };
     let (raw_left, raw_right) = (view("left"), view("right"));
-    let rig = StereoRig {
-        left: head.left,
-        right: head.right,
-        right_from_left: head.world_from_right.inverse() * head.world_from_left,
-    };
-    let rectifier = StereoRectifier::new(&rig, &RectifyOptions::default()).unwrap();
+    let rectifier = StereoRectifier::new(&head.rig(), &RectifyOptions::default()).unwrap();
     let (mut left, mut right) = (Image::default(), Image::default());
     rectifier
         .rectify(&raw_left, &raw_right, &mut left, &mut right)
         .unwrap();
     let rect = *rectifier.rectification();
-    let r1 = UnitQuaternion::from_matrix(&rect.r1);
-    let world_from_rectified_left =
-        head.world_from_left * Isometry3::from_parts(Translation3::identity(), r1.inverse());
+    let world_from_rectified_left = head.world_from_left * rectifier.left_from_rectified_left();
     let k: Matrix3<f64> = rect.p1.fixed_view::<3, 3>(0, 0).into_owned();
     let k_inv = k.try_inverse().unwrap();
     let (w, h) = rect.new_size;

@@ -111,8 +111,7 @@ pub struct TerrainPlan {
 /// cost; its accuracy on this ground is measured in visnav-terrain's `sgm_lander` test), and
 /// every valid disparity is triangulated through the rectified Q matrix.
 pub fn stereo_ground_points(seed: u64) -> Result<Vec<Point3<f64>>> {
-    use nalgebra::{Translation3, UnitQuaternion};
-    use visnav_geom::{RectifyOptions, StereoRig};
+    use visnav_geom::RectifyOptions;
     use visnav_image::Image;
     use visnav_sim::scenario::{Mission, Scenario, Simulation};
     use visnav_terrain::{Sgm, SgmConfig, StereoRectifier, points_from_disparity};
@@ -135,28 +134,12 @@ pub fn stereo_ground_points(seed: u64) -> Result<Vec<Point3<f64>>> {
             .with_context(|| format!("no {name} camera in the lander scenario"))
     };
     let (raw_left, raw_right) = (view("left")?, view("right")?);
-    let rig = StereoRig {
-        left: head.left,
-        right: head.right,
-        right_from_left: head.world_from_right.inverse() * head.world_from_left,
-    };
-    let rectifier = StereoRectifier::new(&rig, &RectifyOptions::default())?;
+    let rectifier = StereoRectifier::new(&head.rig(), &RectifyOptions::default())?;
     let (mut left, mut right) = (Image::default(), Image::default());
     rectifier.rectify(&raw_left, &raw_right, &mut left, &mut right)?;
-    let rect = *rectifier.rectification();
-    let world_from_rectified_left = head.world_from_left
-        * Isometry3::from_parts(
-            Translation3::identity(),
-            UnitQuaternion::from_matrix(&rect.r1).inverse(),
-        );
-    // The settings the sgm_lander test measured (median error 0.57 px on this ground).
-    let config = SgmConfig {
-        census_stride: 3,
-        smooth_radius: 3,
-        p1: 10,
-        p2: 120,
-        ..SgmConfig::with_range(16, 208)?
-    };
+    let world_from_rectified_left = head.world_from_left * rectifier.left_from_rectified_left();
+    // The settings the sgm_lander test measured on this ground.
+    let config = SgmConfig::sparse_census(16, 208)?;
     let (w, h) = rectifier.size();
     let mut sgm = Sgm::new(config, w, h)?;
     let mut disparity = Image::default();
@@ -164,7 +147,7 @@ pub fn stereo_ground_points(seed: u64) -> Result<Vec<Point3<f64>>> {
     // Mismatches come in small islands; the ground is one large smooth region.
     visnav_terrain::filter_speckles(&mut disparity, 1.0, 400, &mut Vec::new(), &mut Vec::new());
     let mut points = Vec::new();
-    points_from_disparity(&disparity, &rect.q, 12.0, &mut points)?;
+    points_from_disparity(&disparity, &rectifier.rectification().q, 12.0, &mut points)?;
     Ok(points
         .iter()
         .map(|p| world_from_rectified_left * p.point_in_rectified_left)
