@@ -21,7 +21,12 @@ declare -A allowed=(
     [visnav-sim]="visnav-geom visnav-image"
     [visnav-io]="visnav-geom visnav-image"
     [visnav-bus]="visnav-geom visnav-io"
+    [visnav-missions]="visnav-geom visnav-image visnav-io visnav-sim visnav-detect visnav-pose visnav-calib visnav-track visnav-terrain visnav-control visnav-bus"
 )
+# Crates that are libraries under the command line: never argument parsing, terminal progress
+# or the program crate itself.
+cli_only='^(clap|indicatif|visnav)$'
+library_crates=(visnav-missions)
 
 status=0
 members=$(cargo metadata --no-deps --format-version 1 | python3 -c 'import json,sys; print(" ".join(p["name"] for p in json.load(sys.stdin)["packages"]))')
@@ -48,5 +53,38 @@ for crate in $members; do
         fi
     done
 done
+for lib in "${library_crates[@]}"; do
+    deps=$(cargo tree -p "$lib" -e normal --prefix none --format '{p}' | awk '{print $1}' | sort -u)
+    bad=$(printf '%s\n' $deps | grep -E "$cli_only" || true)
+    if [ -n "$bad" ]; then
+        echo "crate graph: $lib depends on $(echo $bad) (command-line crates stay in crates/visnav)" >&2
+        status=1
+    fi
+done
+
+# No mission uses another: a mission folder names no other mission's module.
+missions_src=crates/visnav-missions/src
+missions=$(find "$missions_src" -mindepth 1 -maxdepth 1 -type d ! -name common -printf '%f\n' | sort)
+for m in $missions; do
+    for other in $missions; do
+        [ "$m" = "$other" ] && continue
+        hits=$(grep -rnE "crate::${other}\b|visnav_missions::${other}\b|super::super::${other}\b" "$missions_src/$m" || true)
+        if [ -n "$hits" ]; then
+            echo "crate graph: mission $m uses mission $other:" >&2
+            echo "$hits" >&2
+            status=1
+        fi
+    done
+done
+# common/ serves the missions and uses none of them.
+for m in $missions; do
+    hits=$(grep -rnE "crate::${m}\b" "$missions_src/common" || true)
+    if [ -n "$hits" ]; then
+        echo "crate graph: common/ uses mission $m:" >&2
+        echo "$hits" >&2
+        status=1
+    fi
+done
+
 [ $status -eq 0 ] && echo "crate graph ok: $members"
 exit $status

@@ -9,7 +9,7 @@
 use nalgebra::{Point3, Vector3};
 use std::path::PathBuf;
 use std::process::Command;
-use visnav::missions::lander::{
+use visnav_missions::lander::{
     FixMode, LanderLocalizer, SimulatedLander, evaluate, paper_placements,
 };
 use visnav_pose::constellation::LineConstellation;
@@ -203,7 +203,7 @@ fn localize_stereo_cli_on_rendered_sets() {
 #[test]
 fn continuous_tracking_fixes_every_cycle_as_the_rover_drives() {
     let mut records = Vec::new();
-    let fixes = visnav::missions::lander::track(6, 2, false, |r| records.push(r.clone())).unwrap();
+    let fixes = visnav_missions::lander::track(6, 2, false, |r| records.push(r.clone())).unwrap();
     assert_eq!(fixes, 6);
     // Ranges grow (the rover drives away) and the brightness follows the paper's law upward.
     assert!(
@@ -224,9 +224,9 @@ fn continuous_tracking_fixes_every_cycle_as_the_rover_drives() {
 #[test]
 fn closed_loop_brightness_holds_the_spot_peak_as_the_range_grows() {
     let mut open = Vec::new();
-    visnav::missions::lander::track(8, 3, false, |r| open.push(r.clone())).unwrap();
+    visnav_missions::lander::track(8, 3, false, |r| open.push(r.clone())).unwrap();
     let mut closed = Vec::new();
-    let fixes = visnav::missions::lander::track(8, 3, true, |r| closed.push(r.clone())).unwrap();
+    let fixes = visnav_missions::lander::track(8, 3, true, |r| closed.push(r.clone())).unwrap();
     assert_eq!(fixes, 8);
     // After two cycles to settle, the loop keeps the mean peak near its 200 target (below the
     // 255 clip), and raises the level as the rover drives away.
@@ -239,7 +239,7 @@ fn closed_loop_brightness_holds_the_spot_peak_as_the_range_grows() {
         );
     }
     assert!(closed.last().unwrap().brightness > closed[2].brightness);
-    let spread = |v: &[visnav::missions::lander::TrackRecord]| {
+    let spread = |v: &[visnav_missions::lander::TrackRecord]| {
         let p: Vec<f64> = v.iter().skip(2).map(|r| r.spot_peak.unwrap()).collect();
         p.iter().cloned().fold(f64::MIN, f64::max) - p.iter().cloned().fold(f64::MAX, f64::min)
     };

@@ -23,10 +23,10 @@ use std::sync::Arc;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
-use visnav::nodes::topics;
 use visnav_bus::node::{Clock, Input, SystemClock, recorded_inputs, recorded_outputs};
 use visnav_bus::{Actuation, Message};
 use visnav_io::recording::read_recording;
+use visnav_missions::lander::topics;
 
 /// The process tests share the machine's two cores: one at a time.
 static SERIAL: Mutex<()> = Mutex::new(());

@@ -4,7 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, reason = "test helpers")]
 
 use std::process::Command;
-use visnav::missions::traverse::{RecordTo, TraverseScenario, run_in_process};
+use visnav_missions::lander::traverse::{RecordTo, TraverseScenario, run_in_process};
 
 fn scratch(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("visnav-traverse-{name}-{}", std::process::id()));
@@ -93,7 +93,7 @@ fn traverse_reaches_the_site_recordings_are_deterministic_and_replay_identically
 
 #[test]
 fn a_rock_ground_control_does_not_know_of_stops_the_rover_which_gets_a_new_path_around_it() {
-    use visnav::missions::traverse::Hazard;
+    use visnav_missions::lander::traverse::Hazard;
     let mut scenario = TraverseScenario {
         duration_s: 80.0,
         ..Default::default()

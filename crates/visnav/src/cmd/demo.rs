@@ -30,7 +30,7 @@ struct MissionRow {
     measured: Option<Map<String, Value>>,
 }
 
-fn lander() -> Result<(Map<String, Value>, visnav::missions::lander::Evaluation)> {
+fn lander() -> Result<(Map<String, Value>, visnav_missions::lander::Evaluation)> {
     let bar = indicatif::ProgressBar::new(8);
     bar.set_style(
         indicatif::ProgressStyle::with_template(
@@ -38,7 +38,7 @@ fn lander() -> Result<(Map<String, Value>, visnav::missions::lander::Evaluation)
         )
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let e = visnav::missions::lander::evaluate(10, 1, false, false, |done, _| {
+    let e = visnav_missions::lander::evaluate(10, 1, false, false, |done, _| {
         bar.set_position(done as u64)
     })?;
     bar.finish_and_clear();
@@ -65,13 +65,13 @@ fn lander() -> Result<(Map<String, Value>, visnav::missions::lander::Evaluation)
 }
 
 type Traverse = (
-    visnav::missions::traverse::TraverseResult,
-    visnav::missions::traverse::TerrainPlan,
+    visnav_missions::lander::traverse::TraverseResult,
+    visnav_missions::lander::traverse::TerrainPlan,
 );
 
 /// The lander mission as nodes: ground plans, lander fixes, rover drives, in one process.
 fn traverse(record: Option<&std::path::Path>) -> Result<Traverse> {
-    use visnav::missions::traverse::{RecordTo, TraverseScenario, run_in_process};
+    use visnav_missions::lander::traverse::{RecordTo, TraverseScenario, run_in_process};
     let scenario = TraverseScenario::default();
     let bar = indicatif::ProgressBar::new(scenario.duration_s as u64);
     bar.set_style(
@@ -94,9 +94,9 @@ fn traverse_distributed(record: Option<&std::path::Path>) -> Result<Traverse> {
     use anyhow::Context as _;
     use std::process::{Command, Stdio};
     use std::sync::atomic::AtomicBool;
-    use visnav::missions::traverse::{TraverseMonitor, TraverseScenario, plan};
     use visnav_bus::node::{Clock, Runtime, SystemClock};
     use visnav_bus::transport::{Bus, BusConfig, ZenohTransport};
+    use visnav_missions::lander::traverse::{TraverseMonitor, TraverseScenario, plan};
     let scenario = TraverseScenario::default();
     let free = || -> Result<u16> {
         Ok(std::net::TcpListener::bind("127.0.0.1:0")?
@@ -109,7 +109,7 @@ fn traverse_distributed(record: Option<&std::path::Path>) -> Result<Traverse> {
         visnav_bus::NodeId(9),
     )?;
     let mut runtime = Runtime::with_transport(Box::new(ZenohTransport::new(bus, 4096)));
-    runtime.observe(visnav::nodes::topics::ALL)?;
+    runtime.observe(visnav_missions::lander::topics::ALL)?;
     let exe = std::env::current_exe().context("finding the visnav executable")?;
     let duration = format!("{}", scenario.duration_s + 3.0);
     let mut children = Vec::new();
@@ -177,7 +177,7 @@ fn traverse_distributed(_record: Option<&std::path::Path>) -> Result<Traverse> {
     )
 }
 
-fn traverse_figures(r: &visnav::missions::traverse::TraverseResult) -> Map<String, Value> {
+fn traverse_figures(r: &visnav_missions::lander::traverse::TraverseResult) -> Map<String, Value> {
     let mut m = Map::new();
     m.insert("arrived".into(), json!(r.arrived));
     m.insert(
@@ -209,7 +209,7 @@ fn round2(v: f64) -> f64 {
 
 struct Measured {
     rows: Vec<MissionRow>,
-    evaluation: visnav::missions::lander::Evaluation,
+    evaluation: visnav_missions::lander::Evaluation,
     traverse: Traverse,
 }
 
@@ -272,7 +272,7 @@ pub fn run(args: &Args) -> Result<()> {
         print!("{table}");
     }
     if let Some(dir) = &args.report {
-        let start = visnav::missions::traverse::TraverseScenario::default().start;
+        let start = visnav_missions::lander::traverse::TraverseScenario::default().start;
         let path = super::report::write(
             dir,
             &table,

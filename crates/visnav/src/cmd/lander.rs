@@ -2,8 +2,8 @@
 
 use anyhow::{Context, Result};
 use std::path::PathBuf;
-use visnav::missions::lander::{Evaluation, evaluate};
-use visnav::missions::plot::{Series, line_plot};
+use visnav_missions::common::plot::{Series, line_plot};
+use visnav_missions::lander::{Evaluation, evaluate};
 
 /// Subcommands of `visnav lander`.
 #[derive(Debug, clap::Subcommand)]
@@ -91,7 +91,7 @@ pub fn print_table(e: &Evaluation) {
 
 /// The SVG plot of an evaluation.
 pub fn plot(e: &Evaluation) -> String {
-    let pts = |f: &dyn Fn(&visnav::missions::lander::PlacementResult) -> f64| {
+    let pts = |f: &dyn Fn(&visnav_missions::lander::PlacementResult) -> f64| {
         let mut v: Vec<(f64, f64)> = e
             .placements
             .iter()
@@ -139,7 +139,7 @@ pub fn run(command: Command) -> Result<()> {
             closed_loop,
         } => {
             let mut failed = None;
-            let fixes = visnav::missions::lander::track(cycles, seed, closed_loop, |record| {
+            let fixes = visnav_missions::lander::track(cycles, seed, closed_loop, |record| {
                 match serde_json::to_string(record) {
                     Ok(line) => println!("{line}"),
                     Err(e) => failed = Some(e),

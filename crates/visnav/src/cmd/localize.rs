@@ -4,8 +4,8 @@ use anyhow::{Context, Result, anyhow, bail};
 use serde::Deserialize;
 use serde_json::json;
 use std::path::{Path, PathBuf};
-use visnav::missions::lander::LanderLocalizer;
 use visnav_geom::StereoRig;
+use visnav_missions::lander::LanderLocalizer;
 use visnav_pose::constellation::LineConstellation;
 
 /// Subcommands of `visnav localize`.

@@ -5,8 +5,8 @@ use anyhow::bail;
 use anyhow::{Context, Result};
 use std::path::PathBuf;
 #[cfg(feature = "zenoh")]
-use visnav::missions::traverse;
-use visnav::missions::traverse::TraverseScenario;
+use visnav_missions::lander::traverse;
+use visnav_missions::lander::traverse::TraverseScenario;
 
 /// The rover's well-known loopback port; ground and lander use the next two.
 #[cfg(feature = "zenoh")]

@@ -19,8 +19,8 @@ pub struct Args {
 
 /// Runs the replay; prints the report as JSON; fails when the outputs differ.
 pub fn run(args: &Args) -> Result<()> {
-    use visnav::missions::traverse;
     use visnav_bus::node::{Node, replay};
+    use visnav_missions::lander::traverse;
     let name = match &args.node {
         Some(n) => n.clone(),
         None => args

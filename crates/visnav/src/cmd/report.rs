@@ -4,9 +4,9 @@
 use anyhow::{Context, Result};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use visnav::missions::lander::{Evaluation, SimulatedLander};
-use visnav::missions::plot::{Series, line_plot};
-use visnav::missions::traverse::{TerrainPlan, TraverseResult};
+use visnav_missions::common::plot::{Series, line_plot};
+use visnav_missions::lander::traverse::{TerrainPlan, TraverseResult};
+use visnav_missions::lander::{Evaluation, SimulatedLander};
 
 /// Standard base64 (RFC 4648) of `bytes`.
 fn base64(bytes: &[u8]) -> String {

@@ -4,7 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use visnav::missions::lander::{LanderLocalizer, SimulatedLander, paper_placements};
+use visnav_missions::lander::{LanderLocalizer, SimulatedLander, paper_placements};
 use visnav_pose::constellation::LineConstellation;
 
 fn bench(c: &mut Criterion) {

@@ -8,8 +8,8 @@
 //! sensor's range put its near edge, plans again from the rover to the site, and sends the new
 //! path.
 
-use super::rover::HEALTH_PERIOD_NS;
-use super::topics;
+use crate::lander::nodes::rover::HEALTH_PERIOD_NS;
+use crate::lander::topics;
 use nalgebra::Vector2;
 use visnav_bus::node::{Input, Node, NodeError, Output};
 use visnav_bus::{
@@ -229,12 +229,12 @@ impl Node for GroundNode {
                     Some((s, r, _)) => format!("rover {s:?} ({r:?})"),
                     None => "no word from the rover".to_owned(),
                 };
-                out.push(super::health(
+                out.push(crate::common::health(
                     topics::GROUND_HEALTH,
                     now_ns,
                     NodeState::Running,
                     HealthReason::Nominal,
-                    super::Counts {
+                    crate::common::Counts {
                         sent: self.sent,
                         received: self.received,
                         rejected: 0,

@@ -10,11 +10,11 @@
 
 use nalgebra::{Vector2, Vector3};
 use std::time::Duration;
-use visnav::missions::lander::{LanderLocalizer, SimulatedLander, calibration_with_error};
-use visnav::nodes::rover::RoverNode;
 use visnav_bus::transport::{Bus, BusConfig, key};
 use visnav_bus::{Actuation, Message, NodeId, PoseFix};
 use visnav_control::path::GroundPath;
+use visnav_missions::lander::nodes::rover::RoverNode;
+use visnav_missions::lander::{LanderLocalizer, SimulatedLander, calibration_with_error};
 use visnav_pose::constellation::LineConstellation;
 use visnav_sim::rng::SimRng;
 use visnav_sim::vehicles::rover::{GroundPose, Rover, RoverParams};

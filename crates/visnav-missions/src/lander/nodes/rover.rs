@@ -3,7 +3,7 @@
 //! leaves the path's off-track margin, or its hazard sensor sees an obstacle close ahead
 //! (`visnav_control::supervisor`).
 
-use super::topics;
+use crate::lander::topics;
 use nalgebra::{Isometry3, Matrix2, Matrix3, Point3, Vector2, Vector3};
 use visnav_bus::node::{Input, Node, NodeError, Output};
 use visnav_bus::{
@@ -377,12 +377,12 @@ impl Node for RoverNode {
                     }
                     self.last_health_ns = Some(now_ns);
                     self.last_reported = Some((state, reason));
-                    out.push(super::health(
+                    out.push(crate::common::health(
                         topics::ROVER_HEALTH,
                         now_ns,
                         state,
                         reason,
-                        super::Counts {
+                        crate::common::Counts {
                             sent: self.sent,
                             received: self.received,
                             rejected: self.refused_messages,

@@ -11,11 +11,11 @@
 //! `visnav demo --distributed` runs them as processes over Zenoh. Both hand every message to a
 //! [`TraverseMonitor`], which measures the traverse against the simulator's truth.
 
-use crate::nodes::ground::{GroundNode, GroundPlan};
-use crate::nodes::lander::LanderNode;
-use crate::nodes::rover::RoverNode;
-use crate::nodes::topics;
-use crate::nodes::vehicle::RoverVehicleNode;
+use crate::lander::nodes::ground::{GroundNode, GroundPlan};
+use crate::lander::nodes::lander::LanderNode;
+use crate::lander::nodes::rover::RoverNode;
+use crate::lander::nodes::vehicle::RoverVehicleNode;
+use crate::lander::topics;
 use anyhow::{Context, Result};
 use nalgebra::{Isometry3, Point3, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
@@ -186,11 +186,11 @@ pub fn plan(scenario: &TraverseScenario) -> Result<TerrainPlan> {
 
 /// Ground control for a plan: it also plans again around obstacles the rover reports.
 pub fn ground(terrain: &TerrainPlan) -> GroundNode {
-    GroundNode::new(terrain.plan.clone()).with_replanner(crate::nodes::ground::Replanner {
+    GroundNode::new(terrain.plan.clone()).with_replanner(crate::lander::nodes::ground::Replanner {
         map: terrain.map.clone(),
         config: PlannerConfig::default(),
         reported_obstacle_radius_m: 0.2,
-        sensor_offset_m: crate::nodes::vehicle::HAZARD_SENSOR_OFFSET_M,
+        sensor_offset_m: crate::lander::nodes::vehicle::HAZARD_SENSOR_OFFSET_M,
     })
 }
 

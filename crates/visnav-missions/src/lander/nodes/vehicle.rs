@@ -4,7 +4,7 @@
 //! would, its local hazard sensor's range to the nearest obstacle ahead, and its true pose for
 //! the simulated lander camera and the evaluation.
 
-use super::topics;
+use crate::lander::topics;
 use nalgebra::Vector2;
 use visnav_bus::node::{Input, Node, NodeError, Output};
 use visnav_bus::{

@@ -6,9 +6,9 @@
 //! On the simulator its cameras need to know where the rover truly is: it takes that from the
 //! simulated vehicle's truth topic (`topics::TRUTH`) and renders what its cameras would see.
 
-use super::rover::HEALTH_PERIOD_NS;
-use super::topics;
-use crate::missions::lander::{LanderLocalizer, SimulatedLander, calibration_with_error};
+use crate::lander::nodes::rover::HEALTH_PERIOD_NS;
+use crate::lander::topics;
+use crate::lander::{LanderLocalizer, SimulatedLander, calibration_with_error};
 use nalgebra::Vector3;
 use std::time::Duration;
 use visnav_bus::node::{Input, Node, NodeError, Output};
@@ -153,12 +153,12 @@ impl Node for LanderNode {
                         detail.push_str("; last: ");
                         detail.push_str(&self.last_error);
                     }
-                    out.push(super::health(
+                    out.push(crate::common::health(
                         topics::LANDER_HEALTH,
                         now_ns,
                         NodeState::Running,
                         HealthReason::Nominal,
-                        super::Counts {
+                        crate::common::Counts {
                             sent: self.sent,
                             received: self.received,
                             rejected: 0,

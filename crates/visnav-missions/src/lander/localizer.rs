@@ -1,0 +1,133 @@
+//! The lander's localizer: LED detection in both on/off pairs and the stereo line fit.
+
+use anyhow::{Context, Result, anyhow, bail};
+use nalgebra::Point2;
+use serde::Serialize;
+use visnav_detect::led::{Config as LedConfig, LedDetector};
+use visnav_geom::StereoRig;
+use visnav_image::ImageView;
+use visnav_io::markerboard::SpotMeasurement;
+use visnav_pose::constellation::{
+    LineConstellation, LineFitConfig, LineFix, StereoConfig, StereoLineLocalizer,
+};
+
+/// How a fix was obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FixMode {
+    /// One on/off pair with all three LEDs lit (the paper's method).
+    Pair,
+    /// Each LED lit alone (one-hot blink codes), three frames plus the pair's dark frame.
+    Sequential,
+}
+
+/// The lander's localizer: two LED detectors and the stereo line fit. Allocates once.
+#[derive(Debug)]
+pub struct LanderLocalizer {
+    left: LedDetector,
+    right: LedDetector,
+    localizer: StereoLineLocalizer,
+    left_px: Vec<Point2<f64>>,
+    right_px: Vec<Point2<f64>>,
+}
+
+impl LanderLocalizer {
+    /// A localizer for a calibrated head and a line constellation.
+    pub fn new(rig: &StereoRig, line: LineConstellation) -> Result<Self> {
+        let detector = || LedDetector::new(LedConfig::default()).context("LED detector config");
+        let stereo = StereoConfig {
+            pixel_sigma_px: 0.05,
+            ..StereoConfig::default()
+        };
+        Ok(Self {
+            left: detector()?,
+            right: detector()?,
+            localizer: StereoLineLocalizer::new(rig, stereo, line, LineFitConfig::default())
+                .context("stereo line localizer")?,
+            left_px: Vec::with_capacity(8),
+            right_px: Vec::with_capacity(8),
+        })
+    }
+
+    /// The left camera's LED spots of the last detection (mean peak and pixel count of its
+    /// blobs), what the marker board's closed brightness loop holds constant.
+    pub fn last_spot(&self) -> Option<SpotMeasurement> {
+        let blobs = &self.left.last().blobs;
+        let n = blobs.len().min(3);
+        if n == 0 {
+            return None;
+        }
+        let peak = blobs.iter().take(n).map(|b| f64::from(b.peak)).sum::<f64>() / n as f64;
+        let pixels = blobs.iter().take(n).map(|b| b.pixel_count).sum::<u32>() / n as u32;
+        Some(SpotMeasurement {
+            peak,
+            pixel_count: pixels,
+        })
+    }
+
+    /// Stereo candidates (triangulated left/right pairings) of the last fix.
+    pub fn last_candidates(&self) -> usize {
+        self.localizer.last_matches().points.len()
+    }
+
+    /// The fix from one on/off pair per camera (all LEDs lit in the on frames).
+    pub fn fix_pair(
+        &mut self,
+        left_on: &ImageView<'_, u8>,
+        left_off: &ImageView<'_, u8>,
+        right_on: &ImageView<'_, u8>,
+        right_off: &ImageView<'_, u8>,
+    ) -> Result<LineFix> {
+        let l = self
+            .left
+            .detect_differential(left_on, left_off)
+            .context("left LEDs")?;
+        self.left_px.clear();
+        self.left_px.extend(l.blobs.iter().map(blob_px));
+        let r = self
+            .right
+            .detect_differential(right_on, right_off)
+            .context("right LEDs")?;
+        self.right_px.clear();
+        self.right_px.extend(r.blobs.iter().map(blob_px));
+        if self.left_px.len() < 3 || self.right_px.len() < 3 {
+            bail!(
+                "found {} LEDs in the left image and {} in the right; need 3",
+                self.left_px.len(),
+                self.right_px.len()
+            );
+        }
+        Ok(self.localizer.fix(&self.left_px, &self.right_px)?)
+    }
+
+    /// The fix from frames in which the LEDs were lit one at a time (`left_on[k]`: LED k alone).
+    pub fn fix_sequential(
+        &mut self,
+        left_on: &[ImageView<'_, u8>; 3],
+        left_off: &ImageView<'_, u8>,
+        right_on: &[ImageView<'_, u8>; 3],
+        right_off: &ImageView<'_, u8>,
+    ) -> Result<LineFix> {
+        self.left_px.clear();
+        self.right_px.clear();
+        for k in 0..3 {
+            // Each frame shows one LED; glints cancel in the difference. If noise or a glint
+            // leaves more than one blob, the strongest is the LED.
+            let strongest = |d: &visnav_detect::led::Detections| {
+                d.blobs.iter().max_by_key(|b| b.sum).map(blob_px)
+            };
+            let l = self.left.detect_differential(&left_on[k], left_off)?;
+            let lp = strongest(l).ok_or_else(|| anyhow!("LED {k} not found in the left image"))?;
+            let r = self.right.detect_differential(&right_on[k], right_off)?;
+            let rp = strongest(r).ok_or_else(|| anyhow!("LED {k} not found in the right image"))?;
+            self.left_px.push(lp);
+            self.right_px.push(rp);
+        }
+        Ok(self.localizer.fix(&self.left_px, &self.right_px)?)
+    }
+}
+
+/// A detected LED's centroid as a point.
+fn blob_px(b: &visnav_detect::led::LedBlob) -> Point2<f64> {
+    Point2::new(b.centroid_px[0], b.centroid_px[1])
+}

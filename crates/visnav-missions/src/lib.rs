@@ -1,0 +1,15 @@
+//! VisNav's missions as a library: one module per mission, each with its pipeline (the library
+//! stages of the algorithm crates wired together), its experiment on the simulator and its
+//! runtime nodes. The `visnav` command line is a thin layer over it; the demo, the benchmarks
+//! and a user's own program call the same code.
+//!
+//! - [`lander`]: Micro-RoSA-2, a lander's stereo head localizes a micro-rover by its blinking
+//!   LEDs; ground control plans a traverse; the rover fuses fixes with odometry.
+//! - [`common`]: what several missions share (health reports, report plots).
+//!
+//! No mission uses another, and nothing here depends on the command line
+//! (`tools/check_crate_graph.sh` checks both).
+#![deny(missing_docs)]
+
+pub mod common;
+pub mod lander;
