@@ -8,8 +8,8 @@ use visnav_io::markerboard::{Brightness, Pattern, Ring};
 
 use crate::messages::{
     Actuation, ActuatorCommand, BoardCommand, Frame, GoalDesignation, GoalTarget, Health,
-    HealthReason, Message, NodeState, Odometry, Path, PoseFix, Telemetry, TelemetryValue,
-    TrackStatus, TrackerState, Waypoint,
+    HealthReason, Message, NodeState, Odometry, Path, PoseFix, RangeReading, RoverStatus,
+    Telemetry, TelemetryValue, TrackStatus, TrackerState, Waypoint,
 };
 
 /// A goal 7.5 m in front of the lander, reached within 0.25 m.
@@ -156,6 +156,35 @@ pub fn telemetry() -> Telemetry {
     }
 }
 
+/// The rover's hazard sensor sees a rock 0.55 m ahead.
+pub fn range_reading() -> RangeReading {
+    RangeReading {
+        time_of_validity_ns: 3_100_000_000,
+        body: Frame::Rover,
+        range_m: Some(0.55),
+        max_range_m: 1.0,
+        half_angle_rad: 0.25,
+        offset_m: 0.125,
+    }
+}
+
+/// The rover driving along path 3, 0.0625 m left of it.
+pub fn rover_status() -> RoverStatus {
+    RoverStatus {
+        time_ns: 3_200_000_000,
+        estimate_in_world: [4.5, -0.25, 0.125],
+        safe_mode: false,
+        path_id: Some(3),
+        cross_track_m: Some(0.0625),
+        remaining_m: Some(2.75),
+        command_forward_m_per_s: 0.15,
+        command_yaw_rate_rad_per_s: -0.046875,
+        hazard_range_m: None,
+        fixes_used: 17,
+        fixes_refused: 1,
+    }
+}
+
 /// One canonical message of every kind, in [`crate::MessageKind::ALL`] order.
 pub fn all() -> Vec<Message> {
     vec![
@@ -168,5 +197,7 @@ pub fn all() -> Vec<Message> {
         actuator_command().into(),
         health().into(),
         telemetry().into(),
+        range_reading().into(),
+        rover_status().into(),
     ]
 }

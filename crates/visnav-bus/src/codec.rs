@@ -75,11 +75,15 @@ pub enum MessageKind {
     Health = 8,
     /// [`crate::Telemetry`].
     Telemetry = 9,
+    /// [`crate::RangeReading`].
+    RangeReading = 10,
+    /// [`crate::RoverStatus`].
+    RoverStatus = 11,
 }
 
 impl MessageKind {
     /// Every kind, in wire order.
-    pub const ALL: [MessageKind; 9] = [
+    pub const ALL: [MessageKind; 11] = [
         MessageKind::Goal,
         MessageKind::Path,
         MessageKind::PoseFix,
@@ -89,6 +93,8 @@ impl MessageKind {
         MessageKind::ActuatorCommand,
         MessageKind::Health,
         MessageKind::Telemetry,
+        MessageKind::RangeReading,
+        MessageKind::RoverStatus,
     ];
 
     /// The kind with wire byte `byte`, or `None`.
@@ -108,6 +114,8 @@ impl MessageKind {
             MessageKind::ActuatorCommand => "actuator_command",
             MessageKind::Health => "health",
             MessageKind::Telemetry => "telemetry",
+            MessageKind::RangeReading => "range_reading",
+            MessageKind::RoverStatus => "rover_status",
         }
     }
 }

@@ -14,7 +14,8 @@
 //! packets over Eclipse Zenoh between processes and machines.
 //!
 //! Principal types:
-//! - [`Message`], over [`GoalDesignation`], [`Path`], [`PoseFix`], [`Odometry`],
+//! - [`Message`], over [`GoalDesignation`], [`Path`], [`PoseFix`], [`Odometry`], [`RangeReading`],
+//!   [`RoverStatus`],
 //!   [`BoardCommand`], [`TrackerState`], [`ActuatorCommand`], [`Health`], [`Telemetry`];
 //! - [`encode`] / [`decode`] (and [`decode_prefix`] for packets laid end to end) and the
 //!   [`Envelope`] (sequence, sender, message) a packet carries;
@@ -80,6 +81,7 @@ pub use messages::{
     Actuation, ActuatorCommand, BoardCommand, FixSource, Frame, GoalDesignation, GoalTarget,
     Health, HealthReason, JET_COUNT, MAX_BOARD_COMMANDS, MAX_DETAIL_BYTES,
     MAX_TELEMETRY_NAME_BYTES, MAX_TELEMETRY_VALUES, MAX_WAYPOINTS, Message, NodeState, Odometry,
-    Orientation, Path, PoseFix, Telemetry, TelemetryValue, TrackStatus, TrackerState, Waypoint,
+    Orientation, Path, PoseFix, RangeReading, RoverStatus, Telemetry, TelemetryValue, TrackStatus,
+    TrackerState, Waypoint,
 };
 pub use stats::DecodeStats;

@@ -79,8 +79,9 @@ fn every_single_byte_mutation_is_rejected_with_the_right_error() {
     }
     assert_eq!(stats.accepted, 0);
     assert_eq!(stats.rejected(), tries);
-    assert_eq!(stats.bad_magic, 2 * 255 * 9);
-    assert_eq!(stats.unsupported_version, 255 * 9);
+    let kinds = MessageKind::ALL.len() as u64;
+    assert_eq!(stats.bad_magic, 2 * 255 * kinds);
+    assert_eq!(stats.unsupported_version, 255 * kinds);
 }
 
 #[test]
@@ -125,7 +126,8 @@ fn foreign_and_future_packets() {
         decode_checked(&mut stats, &packet(2, 3, &pose)),
         Err(DecodeError::UnsupportedVersion { version: 2 })
     );
-    for kind in [0u8, 10, 200, 255] {
+    let unknown = MessageKind::ALL.len() as u8 + 1;
+    for kind in [0u8, unknown, 200, 255] {
         assert_eq!(
             decode_checked(&mut stats, &packet(FORMAT_VERSION, kind, &pose)),
             Err(DecodeError::UnknownKind { kind })

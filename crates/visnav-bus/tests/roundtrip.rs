@@ -79,6 +79,16 @@ proptest! {
         round_trip(m.into(), seq, sender)?;
     }
 
+    #[test]
+    fn range_reading(m in strategies::range_reading(), seq: u32, sender: u16) {
+        round_trip(m.into(), seq, sender)?;
+    }
+
+    #[test]
+    fn rover_status(m in strategies::rover_status(), seq: u32, sender: u16) {
+        round_trip(m.into(), seq, sender)?;
+    }
+
     /// Several packets appended to one buffer each decode on their own.
     #[test]
     fn frames_concatenate(ms in prop::collection::vec(strategies::message(), 1..6)) {

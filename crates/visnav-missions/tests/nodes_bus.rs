@@ -91,8 +91,8 @@ fn rover_stops_within_a_second_of_the_last_fix_and_resumes_after_the_lander_rest
             {
                 let p = rover.pose();
                 sim.place_pose(p.x_m, p.y_m, p.heading);
-                let mut time = Duration::ZERO;
-                if let Ok((fix, _)) = sim.measure(&mut localizer, 100 + step, &mut time) {
+                if let Ok(m) = sim.measure(&mut localizer, 100 + step) {
+                    let fix = m.fix;
                     // The paper's brightness law at the fixed range, for the next cycle.
                     sim.set_brightness_for_range(Vector3::from(fix.position_m).norm())
                         .unwrap();

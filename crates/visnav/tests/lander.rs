@@ -103,9 +103,9 @@ fn merged_leds_give_an_error_not_a_wrong_fix_and_the_sequential_frames_recover()
         loc.fix_pair(&lon.view(), &loff.view(), &ron.view(), &roff.view())
             .is_err()
     );
-    let mut time = std::time::Duration::ZERO;
-    let (fix, mode) = sim.measure(&mut loc, 3, &mut time).unwrap();
-    assert_eq!(mode, FixMode::Sequential);
+    let m = sim.measure(&mut loc, 3).unwrap();
+    let fix = m.fix;
+    assert_eq!(m.mode, FixMode::Sequential);
     for (k, led) in fix.leds_m.iter().enumerate() {
         assert!(
             error_mm(*led, &truth[k]) < 15.0,

@@ -58,6 +58,8 @@ pub mod goal;
 pub mod health;
 pub mod odometry;
 pub mod path;
+pub mod range;
+pub mod rover_status;
 pub mod tracker;
 
 pub use actuator::{Actuation, ActuatorCommand, JET_COUNT};
@@ -71,6 +73,8 @@ pub use health::{
 };
 pub use odometry::Odometry;
 pub use path::{MAX_WAYPOINTS, Path, Waypoint};
+pub use range::RangeReading;
+pub use rover_status::RoverStatus;
 pub use tracker::{TrackStatus, TrackerState};
 
 /// Any message that travels on the bus.
@@ -99,6 +103,10 @@ pub enum Message {
     Health(Health),
     /// Named measurements for display and logs.
     Telemetry(Telemetry),
+    /// A local hazard sensor's range ahead.
+    RangeReading(RangeReading),
+    /// The rover controller's estimate and state.
+    RoverStatus(RoverStatus),
 }
 
 impl Message {
@@ -114,6 +122,8 @@ impl Message {
             Message::ActuatorCommand(_) => MessageKind::ActuatorCommand,
             Message::Health(_) => MessageKind::Health,
             Message::Telemetry(_) => MessageKind::Telemetry,
+            Message::RangeReading(_) => MessageKind::RangeReading,
+            Message::RoverStatus(_) => MessageKind::RoverStatus,
         }
     }
 
@@ -129,6 +139,8 @@ impl Message {
             Message::ActuatorCommand(m) => m.validate(),
             Message::Health(m) => m.validate(),
             Message::Telemetry(m) => m.validate(),
+            Message::RangeReading(m) => m.validate(),
+            Message::RoverStatus(m) => m.validate(),
         }
     }
 
@@ -153,6 +165,8 @@ impl Message {
             Message::ActuatorCommand(m) => m.write(w),
             Message::Health(m) => m.write(w),
             Message::Telemetry(m) => m.write(w),
+            Message::RangeReading(m) => m.write(w),
+            Message::RoverStatus(m) => m.write(w),
         }
     }
 
@@ -170,6 +184,8 @@ impl Message {
             MessageKind::ActuatorCommand => Message::ActuatorCommand(Wire::read(r)?),
             MessageKind::Health => Message::Health(Wire::read(r)?),
             MessageKind::Telemetry => Message::Telemetry(Wire::read(r)?),
+            MessageKind::RangeReading => Message::RangeReading(Wire::read(r)?),
+            MessageKind::RoverStatus => Message::RoverStatus(Wire::read(r)?),
         })
     }
 }
@@ -194,4 +210,6 @@ impl_from!(
     ActuatorCommand(ActuatorCommand),
     Health(Health),
     Telemetry(Telemetry),
+    RangeReading(RangeReading),
+    RoverStatus(RoverStatus),
 );

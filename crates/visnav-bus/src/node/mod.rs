@@ -46,9 +46,11 @@
 //! # Ok::<(), visnav_bus::node::RuntimeError>(())
 //! ```
 
+mod bookkeeping;
 mod record;
 mod runtime;
 
+pub use bookkeeping::{Bookkeeping, HEALTH_PERIOD_NS, NodeStatus, PacketCounts, wire_detail};
 pub use record::{
     NodeRecorder, ReplayError, ReplayReport, TICK_TOPIC, recorded_inputs, recorded_outputs, replay,
 };
@@ -115,22 +117,44 @@ impl Output {
     }
 }
 
+/// Whether a node failed at something or refused an input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NodeErrorKind {
+    /// It could not do what it was asked (no fix from these images, a device error): logged
+    /// and counted as a node error.
+    Failed,
+    /// It refused an input (the wrong kind of message on a topic, a path it cannot follow):
+    /// counted in its health report's `packets_rejected`.
+    Refused,
+}
+
 /// A node could not do what it was asked; the runtime logs it, counts it and goes on.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("node {node}: {message}")]
 pub struct NodeError {
     /// The node's name.
     pub node: String,
+    /// Failed or refused.
+    pub kind: NodeErrorKind,
     /// What went wrong.
     pub message: String,
 }
 
 impl NodeError {
-    /// An error of node `node`.
+    /// A failure of node `node`.
     pub fn new(node: &str, message: impl std::fmt::Display) -> Self {
         Self {
             node: node.to_owned(),
+            kind: NodeErrorKind::Failed,
             message: message.to_string(),
+        }
+    }
+
+    /// Node `node` refused an input.
+    pub fn refused(node: &str, message: impl std::fmt::Display) -> Self {
+        Self {
+            kind: NodeErrorKind::Refused,
+            ..Self::new(node, message)
         }
     }
 }
@@ -145,6 +169,17 @@ pub trait Node {
     fn subscriptions(&self) -> Vec<String>;
     /// Its tick period, ns (0: no ticks).
     fn tick_period_ns(&self) -> u64;
+    /// The key its health reports go to, or `None` (the default) for a node that sends none.
+    /// The runtime sends them after a tick, with the node's packet counters
+    /// ([`Bookkeeping`]): when [`Node::status`]'s state or reason changed, and at least every
+    /// [`HEALTH_PERIOD_NS`].
+    fn health_topic(&self) -> Option<String> {
+        None
+    }
+    /// How the node is, for its next health report.
+    fn status(&self) -> NodeStatus {
+        NodeStatus::nominal()
+    }
     /// Called once before the first input.
     fn start(&mut self, now_ns: u64, out: &mut Vec<Output>) -> Result<(), NodeError> {
         let _ = (now_ns, out);

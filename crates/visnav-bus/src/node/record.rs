@@ -10,7 +10,7 @@
 //! Every record's log time is the `now_ns` of the call, and records are written in the order the
 //! calls happened, so the file is the node's whole history: [`replay`] needs nothing else.
 
-use super::{Input, Node, Output};
+use super::{Bookkeeping, Input, Node, NodeErrorKind, Output};
 use crate::{DecodeError, Message, NodeId, decode, encode};
 use std::collections::HashMap;
 use std::path::Path;
@@ -291,21 +291,33 @@ pub fn replay(recording: &Recording, node: &mut dyn Node) -> Result<ReplayReport
     let mut expected = Vec::new();
     let mut produced = Vec::new();
     let mut out = Vec::new();
+    // The runtime's bookkeeping, applied the same way, reproduces the health reports.
+    let mut books = Bookkeeping::new();
     for call in &calls {
         out.clear();
         let r = match call {
-            Call::Start(t) => node.start(*t, &mut out),
+            Call::Start(t) => {
+                let r = node.start(*t, &mut out);
+                books.account(node, *t, None, &r, &mut out);
+                r
+            }
             Call::Handle(t, input) => {
                 report.inputs += 1;
-                node.handle(*t, input, &mut out)
+                let r = node.handle(*t, input, &mut out);
+                books.account(node, *t, Some(input), &r, &mut out);
+                r
             }
-            Call::Stop(t) => node.stop(*t, &mut out),
+            Call::Stop(t) => {
+                let r = node.stop(*t, &mut out);
+                books.account(node, *t, None, &r, &mut out);
+                r
+            }
             Call::Sent(_, o) => {
                 expected.push(o);
                 Ok(())
             }
         };
-        if r.is_err() {
+        if r.as_ref().is_err_and(|e| e.kind == NodeErrorKind::Failed) {
             report.node_errors += 1;
         }
         produced.append(&mut out);

@@ -1,7 +1,7 @@
 //! The runtime: drives nodes, routes their messages within the process and over a transport,
 //! records them.
 
-use super::{Clock, Input, Node, NodeRecorder, Output};
+use super::{Bookkeeping, Clock, Input, Node, NodeErrorKind, NodeRecorder, Output};
 use crate::{Message, NodeId};
 use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -61,8 +61,10 @@ pub struct RuntimeStats {
     pub sent: u64,
     /// Messages received from the transport.
     pub received: u64,
-    /// Errors nodes returned (logged; the node goes on).
+    /// Failures nodes returned (logged; the node goes on).
     pub node_errors: u64,
+    /// Inputs nodes refused (counted in their health reports).
+    pub refused: u64,
     /// Recording failures (logged; the node goes on unrecorded).
     pub record_errors: u64,
     /// Sends or polls the transport failed (logged).
@@ -81,6 +83,7 @@ const MAX_CASCADE: usize = 10_000;
 
 struct Slot {
     node: Box<dyn Node>,
+    books: Bookkeeping,
     recorder: Option<NodeRecorder>,
     subscriptions: Vec<String>,
     period_ns: u64,
@@ -172,6 +175,7 @@ impl Runtime {
         self.slots.push(Slot {
             period_ns: node.tick_period_ns(),
             node,
+            books: Bookkeeping::new(),
             recorder,
             subscriptions,
             next_tick_ns: 0,
@@ -235,11 +239,32 @@ impl Runtime {
         self.stats.inputs += 1;
         Self::record(&mut self.stats, slot, |r| r.input(now_ns, input));
         self.out.clear();
-        if let Err(e) = slot.node.handle(now_ns, input, &mut self.out) {
-            self.stats.node_errors += 1;
-            tracing::warn!("{e}");
-        }
+        let result = slot.node.handle(now_ns, input, &mut self.out);
+        Self::count_error(&mut self.stats, &result);
+        slot.books.account(
+            slot.node.as_ref(),
+            now_ns,
+            Some(input),
+            &result,
+            &mut self.out,
+        );
         self.queue_outputs(i, now_ns);
+    }
+
+    /// Logs and counts what a node call returned: a failure as a node error, a refusal (which
+    /// its health report counts) at debug level.
+    fn count_error(stats: &mut RuntimeStats, result: &Result<(), super::NodeError>) {
+        match result {
+            Ok(()) => {}
+            Err(e) if e.kind == NodeErrorKind::Refused => {
+                stats.refused += 1;
+                tracing::debug!("{e}");
+            }
+            Err(e) => {
+                stats.node_errors += 1;
+                tracing::warn!("{e}");
+            }
+        }
     }
 
     /// Records what slot `i` just put in `self.out` and queues it for delivery.
@@ -313,7 +338,10 @@ impl Runtime {
             let slot = &mut self.slots[i];
             Self::record(&mut self.stats, slot, |r| r.start(now_ns));
             self.out.clear();
-            slot.node.start(now_ns, &mut self.out)?;
+            let result = slot.node.start(now_ns, &mut self.out);
+            slot.books
+                .account(slot.node.as_ref(), now_ns, None, &result, &mut self.out);
+            result?;
             slot.next_tick_ns = now_ns;
             self.queue_outputs(i, now_ns);
         }
@@ -325,10 +353,10 @@ impl Runtime {
         for i in 0..self.slots.len() {
             let slot = &mut self.slots[i];
             self.out.clear();
-            if let Err(e) = slot.node.stop(now_ns, &mut self.out) {
-                self.stats.node_errors += 1;
-                tracing::warn!("{e}");
-            }
+            let result = slot.node.stop(now_ns, &mut self.out);
+            Self::count_error(&mut self.stats, &result);
+            slot.books
+                .account(slot.node.as_ref(), now_ns, None, &result, &mut self.out);
             self.queue_outputs(i, now_ns);
             if let Some(slot) = self.slots.get_mut(i) {
                 Self::record(&mut self.stats, slot, |r| r.stop(now_ns));

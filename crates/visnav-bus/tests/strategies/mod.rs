@@ -261,6 +261,64 @@ pub fn telemetry() -> impl Strategy<Value = Telemetry> {
         .prop_map(|(time_ns, values)| Telemetry { time_ns, values })
 }
 
+pub fn range_reading() -> impl Strategy<Value = RangeReading> {
+    (
+        any::<u64>(),
+        frame(),
+        prop::option::of(0.0..1.0f64),
+        0.0..=std::f64::consts::FRAC_PI_2,
+        real(),
+    )
+        .prop_map(|(tov, body, fraction, half_angle_rad, offset_m)| {
+            let max_range_m = 1.5;
+            RangeReading {
+                time_of_validity_ns: tov,
+                body,
+                range_m: fraction.map(|f| f * max_range_m),
+                max_range_m,
+                half_angle_rad,
+                offset_m,
+            }
+        })
+}
+
+pub fn rover_status() -> impl Strategy<Value = RoverStatus> {
+    (
+        (
+            any::<u64>(),
+            reals::<3>(),
+            any::<bool>(),
+            prop::option::of(any::<u32>()),
+        ),
+        (
+            prop::option::of(real()),
+            prop::option::of(non_negative()),
+            reals::<2>(),
+            prop::option::of(non_negative()),
+        ),
+        (any::<u64>(), any::<u64>()),
+    )
+        .prop_map(
+            |(
+                (time_ns, estimate_in_world, safe_mode, path_id),
+                (cross_track_m, remaining_m, [v, w], hazard_range_m),
+                (fixes_used, fixes_refused),
+            )| RoverStatus {
+                time_ns,
+                estimate_in_world,
+                safe_mode,
+                path_id,
+                cross_track_m,
+                remaining_m,
+                command_forward_m_per_s: v,
+                command_yaw_rate_rad_per_s: w,
+                hazard_range_m,
+                fixes_used,
+                fixes_refused,
+            },
+        )
+}
+
 /// Any valid message of any kind.
 pub fn message() -> impl Strategy<Value = Message> {
     prop_oneof![
@@ -273,5 +331,7 @@ pub fn message() -> impl Strategy<Value = Message> {
         actuator_command().prop_map(Message::from),
         health().prop_map(Message::from),
         telemetry().prop_map(Message::from),
+        range_reading().prop_map(Message::from),
+        rover_status().prop_map(Message::from),
     ]
 }

@@ -1,6 +1,4 @@
-//! What several missions share: health reports and report plots.
+//! What several missions share: report plots. (Health reports and packet counters are the
+//! runtime's: `visnav_bus::node::Bookkeeping`.)
 
-pub mod health;
 pub mod plot;
-
-pub use health::{Counts, health};

@@ -7,6 +7,7 @@
 
 use super::localizer::{FixMode, LanderLocalizer};
 use super::simulated::SimulatedLander;
+use super::source::Measurement;
 use anyhow::Result;
 use nalgebra::{Rotation3, Vector3};
 use serde::Serialize;
@@ -152,8 +153,13 @@ pub fn evaluate(
         let (mut failed, mut sequential) = (0, 0);
         for cycle in 0..cycles {
             let cycle_seed = seed.wrapping_mul(1_000_003) ^ ((pi as u64) << 32) ^ cycle as u64;
-            match sim.measure(&mut localizer, cycle_seed, &mut time) {
-                Ok((fix, mode)) => {
+            match sim.measure(&mut localizer, cycle_seed) {
+                Ok(Measurement {
+                    fix,
+                    mode,
+                    localizer_time,
+                }) => {
+                    time += localizer_time;
                     positions.push(Vector3::from(fix.position_m));
                     headings.push(Vector3::from(fix.heading));
                     seg_err[0] += (fix.segment_lengths_m[0] - line.lbm_m()).abs();

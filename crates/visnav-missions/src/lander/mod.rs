@@ -33,6 +33,7 @@ pub mod experiment;
 pub mod localizer;
 pub mod nodes;
 pub mod simulated;
+pub mod source;
 pub mod topics;
 pub mod track;
 pub mod traverse;

@@ -1,17 +1,17 @@
 //! The simulated lander: the true head, the ground, the rover's LEDs and the marker board.
 
 use super::experiment::Placement;
-use super::localizer::{FixMode, LanderLocalizer};
+use super::localizer::LanderLocalizer;
+use super::source::{self, LedStereoSource, Measurement, StereoImages};
 use anyhow::{Context, Result, anyhow};
 use nalgebra::{Isometry3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 use visnav_geom::StereoRig;
 use visnav_image::Image;
 use visnav_io::markerboard::{
     BrightnessLaw, MarkerBoard, MarkerBoardConfig, MarkerBoardEmulator, MarkerPosition, Pattern,
     Ring,
 };
-use visnav_pose::constellation::LineFix;
 use visnav_sim::render::{GroundPlane, Led, RenderConfig, Renderer, Scene};
 use visnav_sim::rng::SimRng;
 use visnav_sim::sensor::SensorConfig;
@@ -32,7 +32,6 @@ pub struct SimulatedLander {
     world_from_rover: Isometry3<f64>,
     board: MarkerBoard,
     emulator: MarkerBoardEmulator,
-    images: Vec<Image<u8>>,
 }
 
 impl std::fmt::Debug for SimulatedLander {
@@ -109,7 +108,6 @@ impl SimulatedLander {
             world_from_rover: Isometry3::identity(),
             board,
             emulator,
-            images: Vec::new(),
         })
     }
 
@@ -157,12 +155,12 @@ impl SimulatedLander {
             .map(|p| left_from_world * (self.world_from_rover * p))
     }
 
-    /// Sets the LEDs through the marker board (pattern on the outer ring and brightness), then
-    /// renders both cameras with the LEDs as the board's firmware lit them. Returns
-    /// `[left, right]` indices into the internal image list.
-    fn capture(&mut self, pattern: Pattern, rng_seed: u64) -> Result<[usize; 2]> {
+    /// Lights the LEDs `lit` through the marker board (on the outer ring), then renders both
+    /// cameras with the LEDs as the board's firmware lit them: `[left, right]`, the sensor
+    /// noise of camera `c` seeded with `SimRng::fork(seed, c)`.
+    pub fn capture_pair(&mut self, lit: [bool; 3], seed: u64) -> Result<[Image<u8>; 2]> {
         self.board
-            .set_pattern(pattern)
+            .set_pattern(Pattern::on_ring(Ring::Outer, lit))
             .context("marker board: pattern")?;
         let state = self.emulator.reader().state();
         self.scene.leds.clear();
@@ -178,29 +176,20 @@ impl SimulatedLander {
                 on: level > 0.0,
             });
         }
-        let mut out = [0; 2];
-        for (c, renderer) in self.renderers.iter_mut().enumerate() {
-            let mut rng = SimRng::fork(rng_seed, c as u64);
-            let mut image = Image::default();
-            renderer.render_u8(&self.scene, &self.world_from_cams[c], &mut rng, &mut image)?;
-            self.images.push(image);
-            out[c] = self.images.len() - 1;
+        let mut out: [Image<u8>; 2] = Default::default();
+        for (c, (renderer, image)) in self.renderers.iter_mut().zip(&mut out).enumerate() {
+            let mut rng = SimRng::fork(seed, c as u64);
+            renderer.render_u8(&self.scene, &self.world_from_cams[c], &mut rng, image)?;
         }
         Ok(out)
     }
 
-    /// Renders an on/off set with the given LEDs lit: `[left_on, left_off, right_on, right_off]`.
+    /// Renders an on/off set with the given LEDs lit: `[left_on, left_off, right_on, right_off]`
+    /// (the dark frame's noise seeded with `seed ^ 0x0FF`, as in [`Self::measure`]).
     pub fn capture_set(&mut self, lit: [bool; 3], seed: u64) -> Result<[Image<u8>; 4]> {
-        self.images.clear();
-        let on = self.capture(Pattern::on_ring(Ring::Outer, lit), seed)?;
-        let off = self.capture(Pattern::OFF, seed ^ 0x0FF)?;
-        let im = &self.images;
-        Ok([
-            im[on[0]].clone(),
-            im[off[0]].clone(),
-            im[on[1]].clone(),
-            im[off[1]].clone(),
-        ])
+        let [left_on, right_on] = self.capture_pair(lit, seed)?;
+        let [left_off, right_off] = self.capture_pair([false; 3], frame_seed(seed, [false; 3]))?;
+        Ok([left_on, left_off, right_on, right_off])
     }
 
     /// Sets the outer LEDs' brightness from the paper's law for a range (metres).
@@ -212,48 +201,61 @@ impl SimulatedLander {
         Ok(())
     }
 
-    /// One measurement: an on/off pair, and the sequential frames if the pair fails.
+    /// One measurement cycle, its noise seeded from `cycle_seed` ([`frame_seed`]): an on/off
+    /// pair, and the sequential frames if the pair fails ([`source::measure`]).
     pub fn measure(
         &mut self,
         localizer: &mut LanderLocalizer,
-        seed: u64,
-        time: &mut Duration,
-    ) -> Result<(LineFix, FixMode)> {
-        self.images.clear();
-        let on = self.capture(Pattern::on_ring(Ring::Outer, [true; 3]), seed)?;
-        let off = self.capture(Pattern::OFF, seed ^ 0x0FF)?;
-        let start = Instant::now();
-        let pair = {
-            let im = &self.images;
-            localizer.fix_pair(
-                &im[on[0]].view(),
-                &im[off[0]].view(),
-                &im[on[1]].view(),
-                &im[off[1]].view(),
-            )
+        cycle_seed: u64,
+    ) -> Result<Measurement> {
+        let mut cycle = OneCycle {
+            sim: self,
+            cycle_seed,
         };
-        *time += start.elapsed();
-        if let Ok(fix) = pair {
-            return Ok((fix, FixMode::Pair));
-        }
-        let mut singles = [[0usize; 2]; 3];
-        for (k, s) in singles.iter_mut().enumerate() {
-            let mut lit = [false; 3];
-            lit[k] = true;
-            *s = self.capture(
-                Pattern::on_ring(Ring::Outer, lit),
-                seed ^ (0x100 + k as u64),
-            )?;
-        }
-        let start = Instant::now();
-        let im = &self.images;
-        let left = singles.map(|s| im[s[0]].view());
-        let right = singles.map(|s| im[s[1]].view());
-        let fix = localizer.fix_sequential(&left, &im[off[0]].view(), &right, &im[off[1]].view());
-        *time += start.elapsed();
-        Ok((fix?, FixMode::Sequential))
+        source::measure(localizer, &mut cycle)?
+            .ok_or_else(|| anyhow!("the simulated head took no frame"))
     }
 }
+
+/// The noise seed of the frame with LEDs `lit` in the measurement cycle seeded `cycle_seed`:
+/// the lit frame's is the cycle's, the dark frame's `^ 0x0FF`, LED k's one-hot frame's
+/// `^ (0x100 + k)`.
+pub fn frame_seed(cycle_seed: u64, lit: [bool; 3]) -> u64 {
+    match lit {
+        [true, true, true] => cycle_seed,
+        [false, false, false] => cycle_seed ^ 0x0FF,
+        [true, false, false] => cycle_seed ^ 0x100,
+        [false, true, false] => cycle_seed ^ 0x101,
+        [false, false, true] => cycle_seed ^ 0x102,
+        _ => cycle_seed ^ 0x1FF,
+    }
+}
+
+/// The simulated head as a source for one measurement cycle.
+struct OneCycle<'a> {
+    sim: &'a mut SimulatedLander,
+    cycle_seed: u64,
+}
+
+impl LedStereoSource for OneCycle<'_> {
+    fn describe(&self) -> String {
+        "the simulated lander head".to_owned()
+    }
+
+    fn capture(&mut self, lit: [bool; 3]) -> Result<Option<StereoImages>> {
+        let seed = frame_seed(self.cycle_seed, lit);
+        Ok(Some(self.sim.capture_pair(lit, seed)?))
+    }
+
+    fn lights_leds_singly(&self) -> bool {
+        true
+    }
+
+    fn set_brightness_for_range(&mut self, range_m: f64) -> Result<()> {
+        self.sim.set_brightness_for_range(range_m)
+    }
+}
+
 impl SimulatedLander {
     /// Puts the rover at a ground pose (lander at the origin looking along +x).
     pub fn place_pose(&mut self, x_m: f64, y_m: f64, heading: f64) {

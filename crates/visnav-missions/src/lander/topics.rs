@@ -14,10 +14,10 @@ pub const ODOMETRY: &str = "visnav/lander/rover1/odometry";
 /// Rover controller -> rover vehicle: drive commands.
 pub const COMMAND: &str = "visnav/lander/rover1/command";
 /// Rover vehicle -> rover controller: the local hazard sensor's range to the nearest obstacle
-/// ahead (telemetry value `hazard_range_m`).
+/// ahead (`RangeReading`).
 pub const HAZARD: &str = "visnav/lander/rover1/hazard";
-/// Rover controller -> ground: estimate, mode, progress.
-pub const TELEMETRY: &str = "visnav/lander/rover1/telemetry";
+/// Rover controller -> ground: estimate, mode, progress (`RoverStatus`).
+pub const STATUS: &str = "visnav/lander/rover1/status";
 /// Rover controller -> ground: state (driving, safe mode and why).
 pub const ROVER_HEALTH: &str = "visnav/lander/rover1/health";
 /// Simulated rover vehicle -> simulated lander camera and evaluation: the true pose (world

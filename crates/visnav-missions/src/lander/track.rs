@@ -3,10 +3,10 @@
 use super::experiment::calibration_with_error;
 use super::localizer::{FixMode, LanderLocalizer};
 use super::simulated::SimulatedLander;
+use super::source::Measurement;
 use anyhow::{Context, Result};
 use nalgebra::Vector3;
 use serde::Serialize;
-use std::time::Duration;
 use visnav_io::markerboard::{
     BrightnessController, BrightnessControllerConfig, BrightnessLaw, Ring,
 };
@@ -67,7 +67,6 @@ pub fn track(
         start_range_mm,
     )?;
     let mut fixes = 0;
-    let mut time = Duration::ZERO;
     for cycle in 0..cycles {
         let pose = rover.pose();
         sim.place_pose(pose.x_m, pose.y_m, pose.heading);
@@ -82,16 +81,12 @@ pub fn track(
         sim.board()
             .set_brightness(Ring::Outer, level)
             .context("marker board: brightness")?;
-        let measured = sim.measure(
-            &mut localizer,
-            seed.wrapping_add(cycle as u64 * 7919),
-            &mut time,
-        );
+        let measured = sim.measure(&mut localizer, seed.wrapping_add(cycle as u64 * 7919));
         let spot = localizer.last_spot();
         controller.update(if measured.is_ok() { spot } else { None });
         let spot_peak = spot.map(|s| s.peak);
         let record = match measured {
-            Ok((fix, mode)) => {
+            Ok(Measurement { fix, mode, .. }) => {
                 fixes += 1;
                 last_range_m = Some(Vector3::from(fix.position_m).norm());
                 TrackRecord {

@@ -226,7 +226,7 @@ pub fn rover(scenario: &TraverseScenario) -> Result<RoverNode> {
 
 /// The lander of `scenario` (opens its marker board).
 pub fn lander(scenario: &TraverseScenario) -> Result<LanderNode> {
-    LanderNode::new(scenario.seed)
+    LanderNode::simulated(scenario.seed)
 }
 
 /// A sample of the traverse over time (world frame).
@@ -375,17 +375,16 @@ impl TraverseMonitor {
             {
                 self.hazard_stop = true;
             }
-            (topics::TELEMETRY, Message::Telemetry(tl)) => {
-                let t = self.t_s(tl.time_ns);
-                if let (Some(x), Some(y)) = (tl.value("estimate_x_m"), tl.value("estimate_y_m")) {
-                    self.estimate.push(TrackPoint {
-                        t_s: t,
-                        x_m: x,
-                        y_m: y,
-                    });
-                }
-                let safe = tl.value("safe_mode").is_some_and(|v| v > 0.5);
-                let driving = tl.value("command_forward_m_per_s").is_some_and(|v| v > 0.0);
+            (topics::STATUS, Message::RoverStatus(status)) => {
+                let t = self.t_s(status.time_ns);
+                let [x, y, _] = status.estimate_in_world;
+                self.estimate.push(TrackPoint {
+                    t_s: t,
+                    x_m: x,
+                    y_m: y,
+                });
+                let safe = status.safe_mode;
+                let driving = status.command_forward_m_per_s > 0.0;
                 if driving {
                     self.drove = true;
                 }

@@ -8,10 +8,9 @@
 //! sensor's range put its near edge, plans again from the rover to the site, and sends the new
 //! path.
 
-use crate::lander::nodes::rover::HEALTH_PERIOD_NS;
 use crate::lander::topics;
 use nalgebra::Vector2;
-use visnav_bus::node::{Input, Node, NodeError, Output};
+use visnav_bus::node::{HEALTH_PERIOD_NS, Input, Node, NodeError, NodeStatus, Output};
 use visnav_bus::{
     Frame, GoalDesignation, GoalTarget, HealthReason, Message, NodeId, NodeState, Path, Waypoint,
 };
@@ -51,12 +50,10 @@ pub struct GroundNode {
     plan: GroundPlan,
     path_id: u32,
     replanner: Option<Replanner>,
-    /// The rover's newest estimate `[x, y, heading]` and hazard range.
-    rover_estimate: Option<([f64; 3], f64)>,
+    /// The rover's newest estimate `[x, y, heading]` and hazard range, if it had one.
+    rover_estimate: Option<([f64; 3], Option<f64>)>,
     reported: Vec<Vector2<f64>>,
     rover: Option<(NodeState, HealthReason, String)>,
-    sent: u64,
-    received: u64,
 }
 
 impl GroundNode {
@@ -69,8 +66,6 @@ impl GroundNode {
             rover_estimate: None,
             reported: Vec::new(),
             rover: None,
-            sent: 0,
-            received: 0,
         }
     }
 
@@ -83,12 +78,10 @@ impl GroundNode {
     /// The obstacle a hazard stop reports, marked and planned around; `Ok(true)` if a new path
     /// was made.
     fn replan(&mut self) -> Result<bool, NodeError> {
-        let (Some(r), Some((est, range))) = (self.replanner.as_mut(), self.rover_estimate) else {
+        let (Some(r), Some((est, Some(range)))) = (self.replanner.as_mut(), self.rover_estimate)
+        else {
             return Ok(false);
         };
-        if range < 0.0 {
-            return Ok(false);
-        }
         let dir = Vector2::new(est[2].cos(), est[2].sin());
         let at = Vector2::new(est[0], est[1]);
         let centre = at + dir * (r.sensor_offset_m + range + r.reported_obstacle_radius_m);
@@ -169,16 +162,26 @@ impl Node for GroundNode {
     }
 
     fn subscriptions(&self) -> Vec<String> {
-        vec![topics::ROVER_HEALTH.into(), topics::TELEMETRY.into()]
+        vec![topics::ROVER_HEALTH.into(), topics::STATUS.into()]
     }
 
     fn tick_period_ns(&self) -> u64 {
         HEALTH_PERIOD_NS
     }
 
+    fn health_topic(&self) -> Option<String> {
+        Some(topics::GROUND_HEALTH.into())
+    }
+
+    fn status(&self) -> NodeStatus {
+        NodeStatus::running(match &self.rover {
+            Some((s, r, _)) => format!("rover {s:?} ({r:?})"),
+            None => "no word from the rover".to_owned(),
+        })
+    }
+
     fn start(&mut self, now_ns: u64, out: &mut Vec<Output>) -> Result<(), NodeError> {
         self.messages(now_ns, out);
-        self.sent += out.len() as u64;
         Ok(())
     }
 
@@ -190,24 +193,15 @@ impl Node for GroundNode {
     ) -> Result<(), NodeError> {
         match input {
             Input::Message {
-                message: Message::Telemetry(t),
+                message: Message::RoverStatus(status),
                 ..
             } => {
-                self.received += 1;
-                if let (Some(x), Some(y), Some(h)) = (
-                    t.value("estimate_x_m"),
-                    t.value("estimate_y_m"),
-                    t.value("estimate_heading_rad"),
-                ) {
-                    self.rover_estimate =
-                        Some(([x, y, h], t.value("hazard_range_m").unwrap_or(-1.0)));
-                }
+                self.rover_estimate = Some((status.estimate_in_world, status.hazard_range_m));
             }
             Input::Message {
                 message: Message::Health(h),
                 ..
             } => {
-                self.received += 1;
                 let now = (h.state, h.reason, h.detail.clone());
                 let changed = self
                     .rover
@@ -219,30 +213,10 @@ impl Node for GroundNode {
                 self.rover = Some(now);
                 if h.reason == HealthReason::Hazard && self.replan()? {
                     self.messages(now_ns, out);
-                    self.sent += out.len() as u64;
                 }
             }
             Input::Message { .. } => {}
-            Input::Tick => {
-                self.messages(now_ns, out);
-                let detail = match &self.rover {
-                    Some((s, r, _)) => format!("rover {s:?} ({r:?})"),
-                    None => "no word from the rover".to_owned(),
-                };
-                out.push(crate::common::health(
-                    topics::GROUND_HEALTH,
-                    now_ns,
-                    NodeState::Running,
-                    HealthReason::Nominal,
-                    crate::common::Counts {
-                        sent: self.sent,
-                        received: self.received,
-                        rejected: 0,
-                    },
-                    &detail,
-                ));
-                self.sent += out.len() as u64;
-            }
+            Input::Tick => self.messages(now_ns, out),
         }
         Ok(())
     }

@@ -1,18 +1,17 @@
-//! The lander node: each cycle it commands the marker board (a real serial port; on the
-//! simulator, a pseudo-terminal with the board's firmware emulator on the other end), acquires
-//! the on/off stereo set, localizes the rover from its LEDs ([`LanderLocalizer`]) and publishes
-//! the fix; the next cycle's LED brightness follows the paper's law at the fixed range.
+//! The lander node: each cycle it takes an on/off stereo set of the rover's LEDs from its
+//! source ([`LedStereoSource`]: a marker board and two cameras, image files, or the simulator),
+//! localizes the rover ([`LanderLocalizer`]) and publishes the fix; the next cycle's LED
+//! brightness follows the paper's law at the fixed range.
 //!
-//! On the simulator its cameras need to know where the rover truly is: it takes that from the
-//! simulated vehicle's truth topic (`topics::TRUTH`) and renders what its cameras would see.
+//! The node never knows which source it has. On the simulator, the source (not the node)
+//! subscribes to the simulated vehicle's truth to render what the cameras would see.
 
-use crate::lander::nodes::rover::HEALTH_PERIOD_NS;
+use crate::lander::source::{self, LedStereoSource, SimulatedSets};
 use crate::lander::topics;
 use crate::lander::{LanderLocalizer, SimulatedLander, calibration_with_error};
 use nalgebra::Vector3;
-use std::time::Duration;
-use visnav_bus::node::{Input, Node, NodeError, Output};
-use visnav_bus::{HealthReason, Message, NodeId, NodeState, Orientation, PoseFix};
+use visnav_bus::node::{Input, Node, NodeError, NodeStatus, Output};
+use visnav_bus::{Message, NodeId, PoseFix};
 use visnav_pose::constellation::LineConstellation;
 
 /// The lander's fix period, ns (2 Hz: the supervisor's 0.8 s staleness limit must exceed it).
@@ -20,63 +19,73 @@ pub const LANDER_PERIOD_NS: u64 = 500_000_000;
 /// The lander node's id on the bus.
 pub const LANDER_ID: NodeId = NodeId(2);
 
-/// The lander node on the simulator.
-#[derive(Debug)]
+/// The lander node.
 pub struct LanderNode {
-    sim: SimulatedLander,
+    source: Box<dyn LedStereoSource>,
     localizer: LanderLocalizer,
-    truth: Option<(f64, f64, f64)>,
-    seed: u64,
-    cycle: u64,
     fixes: u64,
     failures: u64,
-    received: u64,
-    sent: u64,
-    last_health_ns: Option<u64>,
+    exhausted: bool,
     last_error: String,
 }
 
+impl std::fmt::Debug for LanderNode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LanderNode")
+            .field("source", &self.source.describe())
+            .field("fixes", &self.fixes)
+            .field("failures", &self.failures)
+            .finish()
+    }
+}
+
 impl LanderNode {
-    /// The default lander head (sensor noise on), calibrated with the error of
-    /// `calibration_with_error(.., seed)`, its noise seeded with `seed`.
-    pub fn new(seed: u64) -> anyhow::Result<Self> {
+    /// A lander taking its sets from `source` and localizing with `localizer` (its stereo
+    /// calibration and the rover's LED line).
+    pub fn new(source: Box<dyn LedStereoSource>, localizer: LanderLocalizer) -> Self {
+        Self {
+            source,
+            localizer,
+            fixes: 0,
+            failures: 0,
+            exhausted: false,
+            last_error: String::new(),
+        }
+    }
+
+    /// The lander on the simulator: the default head (sensor noise on), calibrated with the
+    /// error of `calibration_with_error(.., seed)`, its noise seeded with `seed`.
+    pub fn simulated(seed: u64) -> anyhow::Result<Self> {
         let mut sim = SimulatedLander::new(true)?;
         sim.set_brightness_for_range(4.0)?;
         let rig = calibration_with_error(sim.true_rig(), seed)?;
         let localizer = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2())?;
-        Ok(Self {
-            sim,
+        Ok(Self::new(
+            Box::new(SimulatedSets::new(sim, seed)),
             localizer,
-            truth: None,
-            seed,
-            cycle: 0,
-            fixes: 0,
-            failures: 0,
-            received: 0,
-            sent: 0,
-            last_health_ns: None,
-            last_error: String::new(),
-        })
+        ))
     }
 
-    /// The simulated head (its camera mounting: `world_from_left`).
-    pub fn sim(&self) -> &SimulatedLander {
-        &self.sim
+    /// Fixes published so far.
+    pub fn fixes(&self) -> u64 {
+        self.fixes
+    }
+
+    /// Whether its source has run out (image files).
+    pub fn exhausted(&self) -> bool {
+        self.exhausted
     }
 
     fn cycle(&mut self, now_ns: u64, out: &mut Vec<Output>) -> Result<(), NodeError> {
-        let Some((x, y, heading)) = self.truth else {
-            return Ok(()); // the simulated rover has not appeared yet
-        };
-        self.sim.place_pose(x, y, heading);
-        let mut time = Duration::ZERO;
-        let seed = self.seed.wrapping_mul(1_000_003).wrapping_add(self.cycle);
-        self.cycle += 1;
-        match self.sim.measure(&mut self.localizer, seed, &mut time) {
-            Ok((fix, _)) => {
+        if self.exhausted {
+            return Ok(());
+        }
+        match source::measure(&mut self.localizer, self.source.as_mut()) {
+            Ok(Some(m)) => {
                 self.fixes += 1;
+                let fix = m.fix;
                 if let Err(e) = self
-                    .sim
+                    .source
                     .set_brightness_for_range(Vector3::from(fix.position_m).norm())
                 {
                     self.last_error = format!("marker board: {e:#}");
@@ -91,6 +100,11 @@ impl LanderNode {
                         fix.residual_m,
                     )),
                 ));
+                Ok(())
+            }
+            Ok(None) => {
+                // Nothing to take yet (the simulated rover), or a file source ran out.
+                self.exhausted = self.source.exhausted();
                 Ok(())
             }
             Err(e) => {
@@ -112,11 +126,27 @@ impl Node for LanderNode {
     }
 
     fn subscriptions(&self) -> Vec<String> {
-        vec![topics::TRUTH.into()]
+        self.source.subscriptions()
     }
 
     fn tick_period_ns(&self) -> u64 {
         LANDER_PERIOD_NS
+    }
+
+    fn health_topic(&self) -> Option<String> {
+        Some(topics::LANDER_HEALTH.into())
+    }
+
+    fn status(&self) -> NodeStatus {
+        let mut detail = format!("{} fixes, {} failed", self.fixes, self.failures);
+        if self.exhausted {
+            detail.push_str("; source exhausted");
+        }
+        if !self.last_error.is_empty() {
+            detail.push_str("; last: ");
+            detail.push_str(&self.last_error);
+        }
+        NodeStatus::running(detail)
     }
 
     fn handle(
@@ -126,49 +156,11 @@ impl Node for LanderNode {
         out: &mut Vec<Output>,
     ) -> Result<(), NodeError> {
         match input {
-            Input::Message {
-                message: Message::PoseFix(truth),
-                ..
-            } => {
-                self.received += 1;
-                if let Orientation::Heading {
-                    heading_in_reference: h,
-                } = truth.orientation
-                {
-                    let p = truth.position_in_reference_m;
-                    self.truth = Some((p[0], p[1], h[1].atan2(h[0])));
-                }
+            Input::Message { topic, message, .. } => {
+                self.source.observe(topic, message);
                 Ok(())
             }
-            Input::Message { .. } => Ok(()),
-            Input::Tick => {
-                let r = self.cycle(now_ns, out);
-                if self
-                    .last_health_ns
-                    .is_none_or(|t| now_ns.saturating_sub(t) >= HEALTH_PERIOD_NS)
-                {
-                    self.last_health_ns = Some(now_ns);
-                    let mut detail = format!("{} fixes, {} failed", self.fixes, self.failures);
-                    if !self.last_error.is_empty() {
-                        detail.push_str("; last: ");
-                        detail.push_str(&self.last_error);
-                    }
-                    out.push(crate::common::health(
-                        topics::LANDER_HEALTH,
-                        now_ns,
-                        NodeState::Running,
-                        HealthReason::Nominal,
-                        crate::common::Counts {
-                            sent: self.sent,
-                            received: self.received,
-                            rejected: 0,
-                        },
-                        &detail,
-                    ));
-                }
-                self.sent += out.len() as u64;
-                r
-            }
+            Input::Tick => self.cycle(now_ns, out),
         }
     }
 }

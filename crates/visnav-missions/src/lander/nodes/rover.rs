@@ -5,10 +5,10 @@
 
 use crate::lander::topics;
 use nalgebra::{Isometry3, Matrix2, Matrix3, Point3, Vector2, Vector3};
-use visnav_bus::node::{Input, Node, NodeError, Output};
+use visnav_bus::node::{Input, Node, NodeError, NodeStatus, Output};
 use visnav_bus::{
     Actuation, ActuatorCommand, HealthReason, Message, NodeId, NodeState, Odometry, Orientation,
-    Path, PoseFix, Telemetry,
+    Path, PoseFix, RoverStatus,
 };
 use visnav_control::ekf::{EkfConfig, GroundFix, RoverEkf};
 use visnav_control::path::GroundPath;
@@ -18,8 +18,6 @@ use visnav_control::supervisor::{Mode, SafeReason, Supervisor, SupervisorConfig}
 pub const COMMAND_LIFETIME_NS: u64 = 200_000_000;
 /// The rover controller's period, ns (10 Hz).
 pub const ROVER_PERIOD_NS: u64 = 100_000_000;
-/// How often nodes report their health, ns.
-pub const HEALTH_PERIOD_NS: u64 = 1_000_000_000;
 /// The rover node's id on the bus.
 pub const ROVER_ID: NodeId = NodeId(3);
 /// How far along the path, beyond the nearest point, the rover aims, metres.
@@ -41,11 +39,6 @@ pub struct RoverNode {
     /// Fixes used.
     pub fixes_used: u64,
     last_odometry: Option<(f64, f64)>,
-    last_health_ns: Option<u64>,
-    last_reported: Option<(NodeState, HealthReason)>,
-    sent: u64,
-    received: u64,
-    refused_messages: u64,
 }
 
 impl RoverNode {
@@ -65,11 +58,6 @@ impl RoverNode {
             fixes_refused: 0,
             fixes_used: 0,
             last_odometry: None,
-            last_health_ns: None,
-            last_reported: None,
-            sent: 0,
-            received: 0,
-            refused_messages: 0,
         })
     }
 
@@ -234,9 +222,65 @@ fn point_along(w: &[Vector2<f64>], along_m: f64) -> Vector2<f64> {
 }
 
 impl RoverNode {
-    /// The state and reason to report.
-    fn health_state(&self) -> (NodeState, HealthReason, String) {
-        match (&self.path, self.supervisor.mode()) {
+    /// The rover's status after sending `command`.
+    fn status_message(&self, now_ns: u64, command: &ActuatorCommand) -> RoverStatus {
+        let est = self.ekf.state();
+        let at = self.path.as_ref().map(|(_, p)| p.locate(est.xy()));
+        let (v, w) = match command.actuation {
+            Actuation::Drive {
+                forward_m_per_s,
+                yaw_rate_rad_per_s,
+            } => (forward_m_per_s, yaw_rate_rad_per_s),
+            _ => (0.0, 0.0),
+        };
+        let finite = |x: f64| x.is_finite().then_some(x);
+        RoverStatus {
+            time_ns: now_ns,
+            estimate_in_world: [est.x, est.y, est.z],
+            safe_mode: self.mode() != Mode::Drive,
+            path_id: self.path.as_ref().map(|(id, _)| *id),
+            cross_track_m: at.and_then(|a| finite(a.cross_track_m)),
+            remaining_m: at.and_then(|a| finite(a.remaining_m.max(0.0))),
+            command_forward_m_per_s: v,
+            command_yaw_rate_rad_per_s: w,
+            hazard_range_m: self
+                .supervisor
+                .last_hazard_range()
+                .and_then(|r| finite(r.max(0.0))),
+            fixes_used: self.fixes_used,
+            fixes_refused: self.fixes_refused,
+        }
+    }
+}
+
+impl Node for RoverNode {
+    fn name(&self) -> &str {
+        "rover"
+    }
+
+    fn id(&self) -> NodeId {
+        ROVER_ID
+    }
+
+    fn subscriptions(&self) -> Vec<String> {
+        vec![
+            topics::FIX.into(),
+            topics::PATH.into(),
+            topics::ODOMETRY.into(),
+            topics::HAZARD.into(),
+        ]
+    }
+
+    fn tick_period_ns(&self) -> u64 {
+        ROVER_PERIOD_NS
+    }
+
+    fn health_topic(&self) -> Option<String> {
+        Some(topics::ROVER_HEALTH.into())
+    }
+
+    fn status(&self) -> NodeStatus {
+        let (state, reason, detail) = match (&self.path, self.supervisor.mode()) {
             (None, _) => (
                 NodeState::Starting,
                 HealthReason::Nominal,
@@ -263,66 +307,12 @@ impl RoverNode {
                 HealthReason::Hazard,
                 format!("obstacle {range_m:.2} m ahead"),
             ),
-        }
-    }
-
-    fn telemetry(&self, now_ns: u64, command: &ActuatorCommand) -> Telemetry {
-        let est = self.ekf.state();
-        let (cross, remaining) = self.path.as_ref().map_or((f64::NAN, f64::NAN), |(_, p)| {
-            let at = p.locate(est.xy());
-            (at.cross_track_m, at.remaining_m)
-        });
-        let (v, w) = match command.actuation {
-            Actuation::Drive {
-                forward_m_per_s,
-                yaw_rate_rad_per_s,
-            } => (forward_m_per_s, yaw_rate_rad_per_s),
-            _ => (0.0, 0.0),
         };
-        // Telemetry carries finite numbers: "none" (no path, no sensor reading) is -1.
-        let finite = |v: f64| if v.is_finite() { v } else { -1.0 };
-        Telemetry::from_values(
-            now_ns,
-            &[
-                ("estimate_x_m", est.x),
-                ("estimate_y_m", est.y),
-                ("estimate_heading_rad", est.z),
-                ("safe_mode", f64::from(u8::from(self.mode() != Mode::Drive))),
-                ("cross_track_m", finite(cross)),
-                ("remaining_m", finite(remaining)),
-                ("command_forward_m_per_s", v),
-                ("command_yaw_rate_rad_per_s", w),
-                (
-                    "hazard_range_m",
-                    self.supervisor.last_hazard_range().map_or(-1.0, finite),
-                ),
-                ("fixes_used", self.fixes_used as f64),
-                ("fixes_refused", self.fixes_refused as f64),
-            ],
-        )
-    }
-}
-
-impl Node for RoverNode {
-    fn name(&self) -> &str {
-        "rover"
-    }
-
-    fn id(&self) -> NodeId {
-        ROVER_ID
-    }
-
-    fn subscriptions(&self) -> Vec<String> {
-        vec![
-            topics::FIX.into(),
-            topics::PATH.into(),
-            topics::ODOMETRY.into(),
-            topics::HAZARD.into(),
-        ]
-    }
-
-    fn tick_period_ns(&self) -> u64 {
-        ROVER_PERIOD_NS
+        NodeStatus {
+            state,
+            reason,
+            detail,
+        }
     }
 
     fn handle(
@@ -333,64 +323,39 @@ impl Node for RoverNode {
     ) -> Result<(), NodeError> {
         match input {
             Input::Message { topic, message, .. } => {
-                self.received += 1;
                 // Each topic carries one kind: anything else (a misbehaving or foreign node) is
-                // refused and counted, whatever it says.
+                // refused, whatever it says.
                 match (topic.as_str(), message) {
                     (topics::FIX, Message::PoseFix(fix)) => self.on_fix(fix),
                     (topics::ODOMETRY, Message::Odometry(o)) => self.on_odometry_message(o),
-                    (topics::HAZARD, Message::Telemetry(t)) => {
-                        if let Some(range) = t.value("hazard_range_m") {
-                            self.supervisor.hazard_range(Some(range));
-                        }
+                    (topics::HAZARD, Message::RangeReading(r)) => {
+                        // Nothing in reach reads as the sensor's reach, as the supervisor
+                        // expects.
+                        self.supervisor
+                            .hazard_range(Some(r.range_m.unwrap_or(r.max_range_m)));
                     }
                     (topics::PATH, Message::Path(p)) => {
-                        if let Err(e) = self.on_path(p) {
-                            self.refused_messages += 1;
-                            return Err(NodeError::new("rover", format!("path refused: {e}")));
-                        }
+                        self.on_path(p).map_err(|e| {
+                            NodeError::refused("rover", format!("path refused: {e}"))
+                        })?;
                     }
-                    _ => self.refused_messages += 1,
+                    (topic, m) => {
+                        return Err(NodeError::refused(
+                            "rover",
+                            format!("a {} message on {topic}", m.kind().name()),
+                        ));
+                    }
                 }
                 Ok(())
             }
             Input::Tick => {
                 let command = self.step(now_ns);
-                let telemetry = self.telemetry(now_ns, &command);
+                let status = self.status_message(now_ns, &command);
                 out.push(Output::new(
                     topics::COMMAND,
                     Message::ActuatorCommand(command),
                 ));
-                out.push(Output::new(
-                    topics::TELEMETRY,
-                    Message::Telemetry(telemetry),
-                ));
-                let (state, reason, detail) = self.health_state();
-                let changed = self.last_reported != Some((state, reason));
-                if changed
-                    || self
-                        .last_health_ns
-                        .is_none_or(|t| now_ns.saturating_sub(t) >= HEALTH_PERIOD_NS)
-                {
-                    if changed {
-                        tracing::info!("rover: {state:?} ({reason:?}) {detail}");
-                    }
-                    self.last_health_ns = Some(now_ns);
-                    self.last_reported = Some((state, reason));
-                    out.push(crate::common::health(
-                        topics::ROVER_HEALTH,
-                        now_ns,
-                        state,
-                        reason,
-                        crate::common::Counts {
-                            sent: self.sent,
-                            received: self.received,
-                            rejected: self.refused_messages,
-                        },
-                        &detail,
-                    ));
-                }
-                self.sent += out.len() as u64;
+                out.push(Output::new(topics::STATUS, Message::RoverStatus(status)));
                 Ok(())
             }
         }

@@ -9,7 +9,7 @@ use nalgebra::Vector2;
 use visnav_bus::node::{Input, Node, NodeError, Output};
 use visnav_bus::{
     Actuation, ActuatorCommand, FixSource, Frame, Message, NodeId, Odometry, Orientation, PoseFix,
-    Telemetry,
+    RangeReading,
 };
 use visnav_sim::rng::SimRng;
 use visnav_sim::vehicles::rover::{GroundPose, Rover, RoverParams};
@@ -203,12 +203,17 @@ impl Node for RoverVehicleNode {
                     Message::PoseFix(self.truth(now_ns)),
                 ));
                 out.push(Output::new(topics::ODOMETRY, Message::Odometry(odometry)));
+                let range_m = self.hazard_range_m();
                 out.push(Output::new(
                     topics::HAZARD,
-                    Message::Telemetry(Telemetry::from_values(
-                        now_ns,
-                        &[("hazard_range_m", self.hazard_range_m())],
-                    )),
+                    Message::RangeReading(RangeReading {
+                        time_of_validity_ns: now_ns,
+                        body: Frame::Rover,
+                        range_m: (range_m < HAZARD_SENSOR_RANGE_M).then_some(range_m),
+                        max_range_m: HAZARD_SENSOR_RANGE_M,
+                        half_angle_rad: HAZARD_SENSOR_HALF_ANGLE,
+                        offset_m: HAZARD_SENSOR_OFFSET_M,
+                    }),
                 ));
                 Ok(())
             }
