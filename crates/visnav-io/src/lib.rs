@@ -12,6 +12,11 @@
 //! - [`markerboard`]: the Micro-RoSA-2 marker board's RS232 protocol, driver (feature
 //!   `serial`, on by default), firmware emulator, brightness law and blink identification.
 //!
+//! - [`source`]: image sources behind two traits, [`source::FrameSource`] and
+//!   [`source::StereoSource`]: image files, the lander's on/off sets (`sets.json`), image
+//!   sequences (`sequence.json`), MCAP frame recordings (feature `recording`) and V4L2 cameras
+//!   (feature `v4l`), with one conversion of camera buffers to grey.
+//!
 //! Every reader returns a typed [`IoError`] that names the file, the key and the line; no input
 //! makes them panic.
 //!
@@ -39,6 +44,7 @@ pub mod markerboard;
 #[cfg(feature = "recording")]
 pub mod recording;
 mod ros;
+pub mod source;
 
 pub use calib::{
     Rectification, StereoCalibration, camera_from_document, camera_to_map, read_camera,

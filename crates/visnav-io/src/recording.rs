@@ -273,12 +273,22 @@ pub fn read_recording(path: impl AsRef<Path>) -> Result<Recording, RecordingErro
     if bytes.len() < 8 || &bytes[..8] != mcap::MAGIC {
         return Err(mcap_err(path, "not an MCAP file (no magic at the start)"));
     }
-    let complete = bytes.len() >= 16 && &bytes[bytes.len() - 8..] == mcap::MAGIC;
+    let mut complete = bytes.len() >= 16 && &bytes[bytes.len() - 8..] == mcap::MAGIC;
     let mut messages = Vec::new();
     let mut stopped_because = None;
+    // The mcap reader panics (an integer underflow) on a chunk whose records overrun it, so
+    // such a chunk and what follows are cut off here and reported as damage.
+    let readable = match first_damaged_chunk(&bytes) {
+        Some(damage) => {
+            complete = false;
+            stopped_because = Some(damage.reason);
+            bytes.get(..damage.offset).unwrap_or(&bytes)
+        }
+        None => &bytes[..],
+    };
     // MessageStream reads linearly and needs no summary, so a truncated file yields what
     // precedes the cut. For a complete file it also validates the end.
-    let stream = match mcap::MessageStream::new(&bytes) {
+    let stream = match mcap::MessageStream::new(readable) {
         Ok(s) => s,
         Err(e) => return Err(mcap_err(path, e)),
     };
@@ -298,7 +308,8 @@ pub fn read_recording(path: impl AsRef<Path>) -> Result<Recording, RecordingErro
                 data: m.data.into_owned(),
             }),
             Err(e) => {
-                stopped_because = Some(e.to_string());
+                // Damage found above is the reason; the reader's error is its consequence.
+                stopped_because.get_or_insert_with(|| e.to_string());
                 break;
             }
         }
@@ -309,4 +320,75 @@ pub fn read_recording(path: impl AsRef<Path>) -> Result<Recording, RecordingErro
         complete,
         stopped_because,
     })
+}
+
+/// Where a damaged chunk starts, and what is wrong with it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct Damage {
+    offset: usize,
+    reason: String,
+}
+
+/// Little-endian `u64` at `at`, if the bytes are there.
+fn le_u64(bytes: &[u8], at: usize) -> Option<u64> {
+    let b: [u8; 8] = bytes.get(at..at.checked_add(8)?)?.try_into().ok()?;
+    Some(u64::from_le_bytes(b))
+}
+
+/// Little-endian `u32` at `at`, if the bytes are there.
+fn le_u32(bytes: &[u8], at: usize) -> Option<u32> {
+    let b: [u8; 4] = bytes.get(at..at.checked_add(4)?)?.try_into().ok()?;
+    Some(u32::from_le_bytes(b))
+}
+
+/// The first uncompressed chunk whose records do not tile its records section exactly.
+///
+/// Walks the top-level records (opcode `u8`, length `u64`, content) after the magic; in each
+/// Chunk record (opcode 0x06: start and end times `u64`, uncompressed size `u64`, CRC `u32`,
+/// compression string, records byte array) walks the inner records. A cut-short file ends the
+/// walk without damage: the reader reports cuts itself. Compressed chunks (never written by
+/// [`Recorder`]) are left to the reader.
+fn first_damaged_chunk(bytes: &[u8]) -> Option<Damage> {
+    const CHUNK: u8 = 0x06;
+    const HEADER: usize = 9;
+    let mut at = mcap::MAGIC.len();
+    while let (Some(&opcode), Some(len)) = (bytes.get(at), le_u64(bytes, at + 1)) {
+        let content = at + HEADER;
+        let end = usize::try_from(len)
+            .ok()
+            .and_then(|l| content.checked_add(l))?;
+        if end > bytes.len() {
+            return None;
+        }
+        if opcode == CHUNK {
+            let damaged = |what: &str| Damage {
+                offset: at,
+                reason: format!("the chunk at byte {at} is damaged ({what})"),
+            };
+            let compression_len = le_u32(bytes, content + 28)? as usize;
+            if compression_len > 0 {
+                at = end;
+                continue;
+            }
+            let records_len_at = content + 32 + compression_len;
+            let records_len = le_u64(bytes, records_len_at).and_then(|n| usize::try_from(n).ok());
+            let records = records_len_at + 8;
+            let records_end = match records_len.and_then(|n| records.checked_add(n)) {
+                Some(e) if e <= end => e,
+                _ => return Some(damaged("its records overrun it")),
+            };
+            let mut inner = records;
+            while inner < records_end {
+                let next = le_u64(bytes, inner + 1)
+                    .and_then(|l| usize::try_from(l).ok())
+                    .and_then(|l| (inner + HEADER).checked_add(l));
+                match next {
+                    Some(n) if n <= records_end => inner = n,
+                    _ => return Some(damaged("a record overruns the chunk")),
+                }
+            }
+        }
+        at = end;
+    }
+    None
 }
