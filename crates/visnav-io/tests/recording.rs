@@ -172,3 +172,34 @@ fn garbage_and_missing_files_are_errors_not_panics() {
         .is_err()
     );
 }
+
+#[test]
+fn a_damaged_byte_anywhere_is_reported_never_a_panic() {
+    // The mcap reader underflows (a panic with overflow checks on) on a chunk whose records
+    // overrun it; read_recording cuts such a chunk off and reports it.
+    let path = tmp("damage-source");
+    write(&path, 40, 4);
+    let bytes = std::fs::read(&path).unwrap();
+    let damaged_path = tmp("damaged");
+    let mut reported = 0;
+    for at in 0..bytes.len() {
+        let mut damaged = bytes.clone();
+        damaged[at] ^= 0x80;
+        std::fs::write(&damaged_path, &damaged).unwrap();
+        if let Ok(r) = read_recording(&damaged_path)
+            && r.stopped_because
+                .as_deref()
+                .is_some_and(|w| w.contains("is damaged"))
+        {
+            assert!(!r.complete);
+            reported += 1;
+        }
+    }
+    assert!(reported > 0, "no damaged chunk was reported");
+    println!(
+        "{} damaged files, {reported} reported as a damaged chunk",
+        bytes.len()
+    );
+    std::fs::remove_file(&path).ok();
+    std::fs::remove_file(&damaged_path).ok();
+}
