@@ -4,11 +4,11 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use visnav_missions::lander::{LanderLocalizer, SimulatedLander, paper_placements};
+use visnav_missions::lander::{LanderLocalizer, SensorNoise, SimulatedLander, paper_placements};
 use visnav_pose::constellation::LineConstellation;
 
 fn bench(c: &mut Criterion) {
-    let mut sim = SimulatedLander::new(true).expect("simulated lander");
+    let mut sim = SimulatedLander::new(SensorNoise::On).expect("simulated lander");
     let rig = *sim.true_rig();
     let mut loc = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2()).expect("localizer");
     let p = paper_placements()[6]; // 7.5 m

@@ -14,7 +14,9 @@ use visnav_bus::transport::{Bus, BusConfig, key};
 use visnav_bus::{Actuation, Message, NodeId, PoseFix};
 use visnav_control::path::GroundPath;
 use visnav_missions::lander::nodes::rover::RoverNode;
-use visnav_missions::lander::{LanderLocalizer, SimulatedLander, calibration_with_error};
+use visnav_missions::lander::{
+    LanderLocalizer, SensorNoise, SimulatedLander, calibration_with_error,
+};
 use visnav_pose::constellation::LineConstellation;
 use visnav_sim::rng::SimRng;
 use visnav_sim::vehicles::rover::{GroundPose, Rover, RoverParams};
@@ -36,7 +38,7 @@ fn rover_stops_within_a_second_of_the_last_fix_and_resumes_after_the_lander_rest
     };
     let mut lander = Some(open_lander());
 
-    let mut sim = SimulatedLander::new(true).unwrap();
+    let mut sim = SimulatedLander::new(SensorNoise::On).unwrap();
     sim.set_brightness_for_range(3.0).unwrap();
     let rig = calibration_with_error(sim.true_rig(), 5).unwrap();
     let mut localizer = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2()).unwrap();

@@ -19,6 +19,7 @@
 
 pub mod blur;
 mod error;
+pub mod lander;
 pub mod led;
 pub mod noise;
 pub mod patterns;

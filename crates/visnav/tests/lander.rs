@@ -10,7 +10,8 @@ use nalgebra::{Point3, Vector3};
 use std::path::PathBuf;
 use std::process::Command;
 use visnav_missions::lander::{
-    FixMode, LanderLocalizer, SimulatedLander, evaluate, paper_placements,
+    ExperimentConfig, FixMode, LanderLocalizer, SensorNoise, SimulatedLander, evaluate,
+    paper_placements,
 };
 use visnav_pose::constellation::LineConstellation;
 
@@ -19,7 +20,11 @@ fn paper_experiment_meets_the_goals() {
     // 5 cycles per placement (the demo and BENCHMARKS.md run the paper's 10) keep the test
     // short; the figures below are stable well inside their bounds at 5 (measured at 10:
     // precision 2.4 mm at 7.5 m, segment inaccuracy 5.3 mm).
-    let e = evaluate(5, 1, false, false, |_, _| {}).unwrap();
+    let config = ExperimentConfig {
+        cycles: 5,
+        ..Default::default()
+    };
+    let e = evaluate(&config, |_, _| {}).unwrap();
     assert_eq!(e.failed_fixes, 0, "{e:#?}");
     assert!(
         e.precision_mm_at_7_5m < 5.0,
@@ -50,7 +55,7 @@ fn error_mm(fix_m: [f64; 3], truth: &Point3<f64>) -> f64 {
 
 #[test]
 fn a_glint_that_changes_between_frames_does_not_move_the_fix() {
-    let mut sim = SimulatedLander::new(true).unwrap();
+    let mut sim = SimulatedLander::new(SensorNoise::On).unwrap();
     let rig = *sim.true_rig();
     let mut loc = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2()).unwrap();
     let p = paper_placements()[3];
@@ -91,7 +96,7 @@ fn a_glint_that_changes_between_frames_does_not_move_the_fix() {
 
 #[test]
 fn merged_leds_give_an_error_not_a_wrong_fix_and_the_sequential_frames_recover() {
-    let mut sim = SimulatedLander::new(true).unwrap();
+    let mut sim = SimulatedLander::new(SensorNoise::On).unwrap();
     let rig = *sim.true_rig();
     let mut loc = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2()).unwrap();
     let p = paper_placements().into_iter().find(|p| p.overlap).unwrap();
@@ -120,7 +125,7 @@ fn localize_stereo_cli_on_rendered_sets() {
     let dir = std::env::temp_dir().join(format!("visnav-localize-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    let mut sim = SimulatedLander::new(true).unwrap();
+    let mut sim = SimulatedLander::new(SensorNoise::On).unwrap();
     let rig = *sim.true_rig();
     // The calibration file as stereoCalibrate users save it (no image size: taken from images).
     let calib = visnav_io::StereoCalibration {

@@ -6,7 +6,7 @@
 //! precision) plus the true position error the simulator's ground truth allows.
 
 use super::localizer::{FixMode, LanderLocalizer};
-use super::simulated::SimulatedLander;
+use super::simulated::{SensorNoise, SimulatedLander};
 use super::source::Measurement;
 use anyhow::Result;
 use nalgebra::{Rotation3, Vector3};
@@ -121,21 +121,57 @@ fn mean3(v: &[Vector3<f64>]) -> Vector3<f64> {
     v.iter().sum::<Vector3<f64>>() / v.len().max(1) as f64
 }
 
-/// Runs the paper's experiment: `cycles` measurements at each of the [`paper_placements`],
-/// with a calibration error (seeded) unless `perfect_calibration`, noise unless `noise_free`.
-/// `progress` is called after each placement.
+/// How the head that localizes is calibrated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Calibration {
+    /// Off by what a careful stereo calibration leaves ([`calibration_with_error`], seeded):
+    /// the paper's situation.
+    WithError,
+    /// The true head (isolates the centroid noise).
+    Perfect,
+}
+
+/// The experiment's settings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ExperimentConfig {
+    /// Measurement cycles per placement (the paper: 10).
+    pub cycles: usize,
+    /// Seed of every random number (sensor noise, calibration error).
+    pub seed: u64,
+    /// The localizing head's calibration.
+    pub calibration: Calibration,
+    /// The cameras' sensor noise.
+    pub noise: SensorNoise,
+}
+
+impl Default for ExperimentConfig {
+    /// The paper's experiment: 10 cycles, seed 1, calibration error and sensor noise on.
+    fn default() -> Self {
+        Self {
+            cycles: 10,
+            seed: 1,
+            calibration: Calibration::WithError,
+            noise: SensorNoise::On,
+        }
+    }
+}
+
+/// Runs the paper's experiment: `config.cycles` measurements at each of the
+/// [`paper_placements`]. `progress` is called after each placement.
 pub fn evaluate(
-    cycles: usize,
-    seed: u64,
-    perfect_calibration: bool,
-    noise_free: bool,
+    config: &ExperimentConfig,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<Evaluation> {
-    let mut sim = SimulatedLander::new(!noise_free)?;
-    let rig = if perfect_calibration {
-        *sim.true_rig()
-    } else {
-        calibration_with_error(sim.true_rig(), seed ^ 0xCA1)?
+    let ExperimentConfig {
+        cycles,
+        seed,
+        calibration,
+        noise,
+    } = *config;
+    let mut sim = SimulatedLander::new(noise)?;
+    let rig = match calibration {
+        Calibration::Perfect => *sim.true_rig(),
+        Calibration::WithError => calibration_with_error(sim.true_rig(), seed ^ 0xCA1)?,
     };
     let line = LineConstellation::micro_rosa_2();
     let mut localizer = LanderLocalizer::new(&rig, line)?;

@@ -131,3 +131,22 @@ impl LanderLocalizer {
 fn blob_px(b: &visnav_detect::led::LedBlob) -> Point2<f64> {
     Point2::new(b.centroid_px[0], b.centroid_px[1])
 }
+
+/// The stereo rig of a calibration file (`K1 D1 K2 D2 R T`, as `cv2.stereoCalibrate` users
+/// save it). stereoCalibrate's files often carry no image size: `image_size` (say, the first
+/// image's) is used then.
+pub fn rig_from_calibration(
+    calibration: &visnav_io::StereoCalibration,
+    image_size: Option<(u32, u32)>,
+) -> Result<StereoRig> {
+    let mut calibration = *calibration;
+    if calibration.image_size.is_none() {
+        calibration.image_size = image_size;
+    }
+    let (left, right) = calibration
+        .left()
+        .zip(calibration.right())
+        .ok_or_else(|| anyhow!("no image size in the calibration or the images"))?;
+    StereoRig::from_r_t(left, right, &calibration.r, &calibration.t)
+        .context("building the stereo rig")
+}

@@ -39,8 +39,9 @@ pub mod track;
 pub mod traverse;
 
 pub use experiment::{
-    Evaluation, Placement, PlacementResult, calibration_with_error, evaluate, paper_placements,
+    Calibration, Evaluation, ExperimentConfig, Placement, PlacementResult, calibration_with_error,
+    evaluate, paper_placements,
 };
 pub use localizer::{FixMode, LanderLocalizer};
-pub use simulated::SimulatedLander;
+pub use simulated::{SensorNoise, SimulatedLander};
 pub use track::{TrackRecord, track};

@@ -1,10 +1,13 @@
-//! The simulated lander: the true head, the ground, the rover's LEDs and the marker board.
+//! The simulated lander of the mission: `visnav_sim::lander::LanderSim` (the true head over
+//! the regolith and the rover's LED plate) with the rover's marker board on a real serial line,
+//! a pseudo-terminal whose far end is the board's firmware emulator: the LEDs the simulator
+//! renders are the ones the emulated firmware lit.
 
 use super::experiment::Placement;
 use super::localizer::LanderLocalizer;
 use super::source::{self, LedStereoSource, Measurement, StereoImages};
 use anyhow::{Context, Result, anyhow};
-use nalgebra::{Isometry3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use std::time::Duration;
 use visnav_geom::StereoRig;
 use visnav_image::Image;
@@ -12,24 +15,21 @@ use visnav_io::markerboard::{
     BrightnessLaw, MarkerBoard, MarkerBoardConfig, MarkerBoardEmulator, MarkerPosition, Pattern,
     Ring,
 };
-use visnav_sim::render::{GroundPlane, Led, RenderConfig, Renderer, Scene};
-use visnav_sim::rng::SimRng;
-use visnav_sim::sensor::SensorConfig;
-use visnav_sim::terrain::{RegolithConfig, regolith};
-use visnav_sim::vehicles::lander::{LedPlate, StereoHeadParams};
-use visnav_sim::vehicles::world_from_ground_body;
+use visnav_sim::lander::{LanderSim, LanderSimConfig};
+
+/// Whether the simulated cameras add sensor noise.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SensorNoise {
+    /// Shot and read noise, as `visnav_sim::sensor::SensorConfig::noisy`.
+    On,
+    /// Noise-free images.
+    Off,
+}
 
 /// The simulated lander: its true stereo head, the ground, the rover's LEDs and a marker board
 /// on a real (pseudo-terminal) serial line whose firmware emulator drives the simulated LEDs.
 pub struct SimulatedLander {
-    head_params: StereoHeadParams,
-    /// `world_from_left`, `world_from_right` of the true head.
-    world_from_cams: [Isometry3<f64>; 2],
-    true_rig: StereoRig,
-    scene: Scene,
-    renderers: [Renderer; 2],
-    plate: LedPlate,
-    world_from_rover: Isometry3<f64>,
+    sim: LanderSim,
     board: MarkerBoard,
     emulator: MarkerBoardEmulator,
 }
@@ -37,56 +37,25 @@ pub struct SimulatedLander {
 impl std::fmt::Debug for SimulatedLander {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("SimulatedLander")
-            .field("head", &self.head_params)
+            .field("sim", &self.sim)
             .finish()
     }
 }
-fn rows3(m: &Rotation3<f64>) -> nalgebra::Matrix3<f64> {
-    *m.matrix()
-}
 
 impl SimulatedLander {
-    /// The head of `StereoHeadParams::default()` over the default regolith, noise on or off.
-    pub fn new(noisy: bool) -> Result<Self> {
-        let head_params = StereoHeadParams::default();
-        let head = head_params.build()?;
-        let right_from_left = head.world_from_right.inverse() * head.world_from_left;
-        let r = rows3(&right_from_left.rotation.to_rotation_matrix());
-        let true_rig = StereoRig::from_r_t(
-            head.left,
-            head.right,
-            &r,
-            &right_from_left.translation.vector,
-        )?;
-        let ground = RegolithConfig {
-            size_texels: 2048,
-            metres_per_texel: 0.01,
-            ..Default::default()
+    /// The mission's head over the default regolith (`LanderSimConfig::default`), with or
+    /// without sensor noise.
+    pub fn new(noise: SensorNoise) -> Result<Self> {
+        let config = match noise {
+            SensorNoise::On => LanderSimConfig::default(),
+            SensorNoise::Off => LanderSimConfig::noise_free(),
         };
-        let (texture, _) = regolith(&ground)?;
-        let scene = Scene {
-            sky: 0.15,
-            illumination: 1.0,
-            ir_leak: 1.0,
-            ground: Some(GroundPlane {
-                texture,
-                metres_per_texel: ground.metres_per_texel,
-            }),
-            ..Scene::default()
-        };
-        let sensor = if noisy {
-            SensorConfig::noisy()
-        } else {
-            SensorConfig::default()
-        };
-        let config = RenderConfig {
-            sensor,
-            ..RenderConfig::default()
-        };
-        let renderers = [
-            Renderer::new(head.left, config)?,
-            Renderer::new(head.right, config)?,
-        ];
+        Self::with_config(&config)
+    }
+
+    /// A simulated lander built from `config`, its marker board's emulator started.
+    pub fn with_config(config: &LanderSimConfig) -> Result<Self> {
+        let sim = LanderSim::new(config).context("building the simulated lander")?;
         let emulator =
             MarkerBoardEmulator::spawn(true).context("starting the marker-board emulator")?;
         let board = MarkerBoard::open(
@@ -94,32 +63,27 @@ impl SimulatedLander {
                 .with_acknowledge(Duration::from_millis(500)),
         )
         .context("opening the marker board")?;
-        let plate = LedPlate {
-            flux_at_1m: 150.0,
-            ..LedPlate::default()
-        };
         Ok(Self {
-            head_params,
-            world_from_cams: [head.world_from_left, head.world_from_right],
-            true_rig,
-            scene,
-            renderers,
-            plate,
-            world_from_rover: Isometry3::identity(),
+            sim,
             board,
             emulator,
         })
     }
 
+    /// The simulated head and plate.
+    pub fn sim(&self) -> &LanderSim {
+        &self.sim
+    }
+
     /// The lander's left camera pose in the lander (world) frame: how fixes in the left camera
     /// frame become ground positions.
     pub fn world_from_left(&self) -> Isometry3<f64> {
-        self.world_from_cams[0]
+        self.sim.world_from_left()
     }
 
     /// The true stereo rig (what a perfect calibration would give).
     pub fn true_rig(&self) -> &StereoRig {
-        &self.true_rig
+        self.sim.true_rig()
     }
 
     /// The marker board driver (a real serial port).
@@ -132,27 +96,25 @@ impl SimulatedLander {
         // Head at the world origin looking along +x, 1.2 m up.
         let (x, y) = (p.range_m * p.bearing.cos(), p.range_m * p.bearing.sin());
         let line_of_sight = p.bearing;
-        self.world_from_rover = world_from_ground_body(x, y, 0.0, line_of_sight + p.heading);
+        self.sim.place_ground_pose(x, y, line_of_sight + p.heading);
         if p.overlap {
             // Orient the body's x axis (the LED line) along the ray from the left camera
             // through the middle LED: all three LEDs then project onto one pixel.
-            let middle_in_body = self.plate.leds_in_body()[1];
-            let middle = self.world_from_rover * middle_in_body;
-            let camera = Point3::from(self.world_from_cams[0].translation.vector);
+            let middle_in_body = self.sim.plate().leds_in_body()[1];
+            let middle = self.sim.world_from_rover() * middle_in_body;
+            let camera = Point3::from(self.sim.world_from_left().translation.vector);
             let dir = (middle - camera).normalize();
             let rotation = UnitQuaternion::rotation_between(&Vector3::x(), &dir)
                 .unwrap_or_else(UnitQuaternion::identity);
             let t = middle.coords - rotation * middle_in_body.coords;
-            self.world_from_rover = Isometry3::from_parts(Translation3::from(t), rotation);
+            self.sim
+                .place_rover(Isometry3::from_parts(Translation3::from(t), rotation));
         }
     }
 
     /// True back, middle and front LED positions in the left camera frame.
     pub fn truth_leds_in_left(&self) -> [Point3<f64>; 3] {
-        let left_from_world = self.world_from_cams[0].inverse();
-        self.plate
-            .leds_in_body()
-            .map(|p| left_from_world * (self.world_from_rover * p))
+        self.sim.truth_leds_in_left()
     }
 
     /// Lights the LEDs `lit` through the marker board (on the outer ring), then renders both
@@ -163,25 +125,12 @@ impl SimulatedLander {
             .set_pattern(Pattern::on_ring(Ring::Outer, lit))
             .context("marker board: pattern")?;
         let state = self.emulator.reader().state();
-        self.scene.leds.clear();
-        for (k, p) in self.plate.leds_in_body().iter().enumerate() {
+        let mut levels = [0.0; 3];
+        for (k, level) in levels.iter_mut().enumerate() {
             let position = MarkerPosition::from_index(k).ok_or_else(|| anyhow!("LED index {k}"))?;
-            let level = state.led_level(position, Ring::Outer);
-            self.scene.leds.push(Led {
-                name: format!("led{k}"),
-                position_in_world: self.world_from_rover * p,
-                radius_m: self.plate.radius_m,
-                flux_at_1m: self.plate.flux_at_1m,
-                brightness: level,
-                on: level > 0.0,
-            });
+            *level = state.led_level(position, Ring::Outer);
         }
-        let mut out: [Image<u8>; 2] = Default::default();
-        for (c, (renderer, image)) in self.renderers.iter_mut().zip(&mut out).enumerate() {
-            let mut rng = SimRng::fork(seed, c as u64);
-            renderer.render_u8(&self.scene, &self.world_from_cams[c], &mut rng, image)?;
-        }
-        Ok(out)
+        Ok(self.sim.render(levels, seed)?)
     }
 
     /// Renders an on/off set with the given LEDs lit: `[left_on, left_off, right_on, right_off]`
@@ -259,6 +208,6 @@ impl LedStereoSource for OneCycle<'_> {
 impl SimulatedLander {
     /// Puts the rover at a ground pose (lander at the origin looking along +x).
     pub fn place_pose(&mut self, x_m: f64, y_m: f64, heading: f64) {
-        self.world_from_rover = world_from_ground_body(x_m, y_m, 0.0, heading);
+        self.sim.place_ground_pose(x_m, y_m, heading);
     }
 }

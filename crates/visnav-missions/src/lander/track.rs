@@ -2,7 +2,7 @@
 
 use super::experiment::calibration_with_error;
 use super::localizer::{FixMode, LanderLocalizer};
-use super::simulated::SimulatedLander;
+use super::simulated::{SensorNoise, SimulatedLander};
 use super::source::Measurement;
 use anyhow::{Context, Result};
 use nalgebra::Vector3;
@@ -45,7 +45,7 @@ pub fn track(
     closed_loop: bool,
     mut send: impl FnMut(&TrackRecord),
 ) -> Result<usize> {
-    let mut sim = SimulatedLander::new(true)?;
+    let mut sim = SimulatedLander::new(SensorNoise::On)?;
     let rig = calibration_with_error(sim.true_rig(), seed ^ 0xCA1)?;
     let mut localizer = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2())?;
     let mut rover = visnav_sim::vehicles::rover::Rover::new(

@@ -38,7 +38,7 @@ fn lander() -> Result<(Map<String, Value>, visnav_missions::lander::Evaluation)>
         )
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let e = visnav_missions::lander::evaluate(10, 1, false, false, |done, _| {
+    let e = visnav_missions::lander::evaluate(&Default::default(), |done, _| {
         bar.set_position(done as u64)
     })?;
     bar.finish_and_clear();

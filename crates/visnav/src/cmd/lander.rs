@@ -3,7 +3,7 @@
 use anyhow::{Context, Result};
 use std::path::PathBuf;
 use visnav_missions::common::plot::{Series, line_plot};
-use visnav_missions::lander::{Evaluation, evaluate};
+use visnav_missions::lander::{Calibration, Evaluation, ExperimentConfig, SensorNoise, evaluate};
 
 /// Subcommands of `visnav lander`.
 #[derive(Debug, clap::Subcommand)]
@@ -159,9 +159,21 @@ pub fn run(command: Command) -> Result<()> {
         )
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let e = evaluate(cycles, seed, perfect_calibration, noise_free, |done, _| {
-        bar.set_position(done as u64)
-    })?;
+    let config = ExperimentConfig {
+        cycles,
+        seed,
+        calibration: if perfect_calibration {
+            Calibration::Perfect
+        } else {
+            Calibration::WithError
+        },
+        noise: if noise_free {
+            SensorNoise::Off
+        } else {
+            SensorNoise::On
+        },
+    };
+    let e = evaluate(&config, |done, _| bar.set_position(done as u64))?;
     bar.finish_and_clear();
     if let Some(dir) = report {
         std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;

@@ -34,28 +34,6 @@ pub enum Command {
     },
 }
 
-#[derive(Debug, Deserialize)]
-struct SetsFile {
-    frames: Vec<FrameSet>,
-    #[serde(default)]
-    constellation: Option<ConstellationSpec>,
-}
-
-#[derive(Debug, Deserialize)]
-struct FrameSet {
-    left_on: PathBuf,
-    left_off: PathBuf,
-    right_on: PathBuf,
-    right_off: PathBuf,
-}
-
-#[derive(Debug, Deserialize)]
-struct ConstellationSpec {
-    kind: String,
-    lbm_m: f64,
-    lmf_m: f64,
-}
-
 fn parse_constellation(s: &str) -> Result<LineConstellation> {
     let rest = s
         .strip_prefix("line:")
@@ -70,48 +48,24 @@ fn parse_constellation(s: &str) -> Result<LineConstellation> {
     Ok(LineConstellation::new(a, b)?)
 }
 
-fn one_set(
-    localizer: &mut LanderLocalizer,
-    base: &Path,
-    set: &FrameSet,
-) -> Result<serde_json::Value> {
-    let load = |p: &Path| {
-        let path = base.join(p);
-        visnav_image::load_gray_u8(&path).with_context(|| format!("reading {}", path.display()))
-    };
-    let (lon, loff, ron, roff) = (
-        load(&set.left_on)?,
-        load(&set.left_off)?,
-        load(&set.right_on)?,
-        load(&set.right_off)?,
-    );
-    let fix = localizer.fix_pair(&lon.view(), &loff.view(), &ron.view(), &roff.view())?;
-    Ok(json!({
+/// The fix of one set as `visnav localize stereo` prints it.
+pub fn fix_json(fix: &LineFix) -> serde_json::Value {
+    json!({
         "position_m": fix.position_m,
         "heading": fix.heading,
         "leds_m": fix.leds_m,
         "residual_m": fix.residual_m,
         "segment_lengths_m": fix.segment_lengths_m,
         "covariance": fix.covariance,
-    }))
+    })
 }
 
-/// Runs `visnav localize`.
-pub fn run(command: Command) -> Result<()> {
-    let Command::Stereo {
-        calib,
-        sets,
-        constellation,
-        jsonl: _,
-    } = command;
-    let mut stereo = visnav_io::read_stereo(&calib)
-        .with_context(|| format!("reading stereo calibration {}", calib.display()))?;
-    let text =
-        std::fs::read_to_string(&sets).with_context(|| format!("reading {}", sets.display()))?;
-    let file: SetsFile =
-        serde_json::from_str(&text).with_context(|| format!("parsing {}", sets.display()))?;
-    let base = sets.parent().unwrap_or(Path::new("."));
-    let line = match (&constellation, &file.constellation) {
+/// The LED line of `--constellation`, else of the sets file, else the Micro-RoSA-2 line.
+pub fn constellation(
+    flag: Option<&str>,
+    file: Option<&ConstellationSpec>,
+) -> Result<LineConstellation> {
+    Ok(match (flag, file) {
         (Some(s), _) => parse_constellation(s)?,
         (None, Some(c)) if c.kind == "line" => LineConstellation::new(c.lbm_m, c.lmf_m)?,
         (None, Some(c)) => bail!(
@@ -119,29 +73,58 @@ pub fn run(command: Command) -> Result<()> {
             c.kind
         ),
         (None, None) => LineConstellation::micro_rosa_2(),
-    };
-    if stereo.image_size.is_none() {
-        // stereoCalibrate's files often carry no size: take it from the first image.
-        if let Some(first) = file.frames.first() {
-            let img = visnav_image::load_gray_u8(base.join(&first.left_on)).with_context(|| {
-                format!("reading {} for the image size", first.left_on.display())
-            })?;
-            stereo.image_size = Some(img.size());
-        }
+    })
+}
+
+/// The localizer for a stereo calibration file and a sets manifest (whose first image gives
+/// the image size when the calibration has none).
+pub fn localizer_for_sets(
+    calib: &Path,
+    manifest: &SetsManifest,
+    line: LineConstellation,
+) -> Result<LanderLocalizer> {
+    let stereo = visnav_io::read_stereo(calib)
+        .with_context(|| format!("reading stereo calibration {}", calib.display()))?;
+    let mut size = None;
+    if stereo.image_size.is_none()
+        && let Some(first) = manifest.frames.first()
+    {
+        let img = visnav_image::load_gray_u8(&first.left_on)
+            .with_context(|| format!("reading {} for the image size", first.left_on.display()))?;
+        size = Some(img.size());
     }
-    let (left, right) = stereo
-        .left()
-        .zip(stereo.right())
-        .ok_or_else(|| anyhow!("no image size in the calibration or the sets"))?;
-    let rig = StereoRig::from_r_t(left, right, &stereo.r, &stereo.t)
-        .context("building the stereo rig")?;
-    let mut localizer = LanderLocalizer::new(&rig, line)?;
-    for set in &file.frames {
+    let rig = rig_from_calibration(&stereo, size)?;
+    LanderLocalizer::new(&rig, line)
+}
+
+/// Runs `visnav localize`.
+pub fn run(command: Command) -> Result<()> {
+    let Command::Stereo {
+        calib,
+        sets,
+        constellation: flag,
+        jsonl: _,
+    } = command;
+    let manifest =
+        SetsManifest::read(&sets).with_context(|| format!("reading {}", sets.display()))?;
+    let line = constellation(flag.as_deref(), manifest.constellation.as_ref())?;
+    let mut localizer = localizer_for_sets(&calib, &manifest, line)?;
+    for set in OnOffSetFiles::new(manifest) {
         // A set that cannot be solved is reported and the next one goes on.
-        let line = match one_set(&mut localizer, base, set) {
-            Ok(v) => v,
-            Err(e) => json!({ "error": format!("{e:#}") }),
-        };
+        let line = set
+            .map_err(anyhow::Error::from)
+            .and_then(|s| {
+                localizer.fix_pair(
+                    &s.left_on.view(),
+                    &s.left_off.view(),
+                    &s.right_on.view(),
+                    &s.right_off.view(),
+                )
+            })
+            .map_or_else(
+                |e| json!({ "error": format!("{e:#}") }),
+                |fix| fix_json(&fix),
+            );
         println!("{line}");
     }
     Ok(())

@@ -1,12 +1,14 @@
-//! `visnav node NAME`: one of the lander mission's nodes as its own process, over Zenoh.
+//! `visnav node NAME`: one of the lander mission's nodes as its own process, over Zenoh (or
+//! alone, without the `zenoh` feature); the lander on the simulator, image sets or hardware.
 
-#[cfg(not(feature = "zenoh"))]
-use anyhow::bail;
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use std::path::PathBuf;
-#[cfg(feature = "zenoh")]
-use visnav_missions::lander::traverse;
-use visnav_missions::lander::traverse::TraverseScenario;
+use visnav_bus::node::{Node, Transport};
+use visnav_bus::{Message, NodeId, NodeState};
+use visnav_io::source::{OnOffSetFiles, SetsManifest};
+use visnav_missions::lander::nodes::lander::LanderNode;
+use visnav_missions::lander::topics;
+use visnav_missions::lander::traverse::{self, TraverseScenario};
 
 /// The rover's well-known loopback port; ground and lander use the next two.
 #[cfg(feature = "zenoh")]
@@ -25,7 +27,6 @@ pub enum Which {
     Rover,
 }
 
-#[cfg(feature = "zenoh")]
 impl Which {
     /// The name of the node (and of its recording, `{name}.mcap`).
     pub fn name(self) -> &'static str {
@@ -39,13 +40,43 @@ impl Which {
 
 /// Arguments of `visnav node`.
 #[derive(Debug, clap::Args)]
+#[command(
+    after_help = "The lander's images: the simulator when no source is given; \
+    `--calib stereo.yml --sets sets.json` replays on/off image sets (the `visnav localize stereo` \
+    manifest) and stops when they run out; `--calib stereo.yml --board /dev/ttyUSB0 --left \
+    /dev/video0 --right /dev/video1` drives the marker board and two V4L2 cameras (feature `v4l`)."
+)]
 pub struct Args {
     /// The node to run.
     pub which: Which,
-    /// The traverse scenario (JSON, `missions::traverse::TraverseScenario`; default: the
-    /// built-in one).
+    /// The traverse scenario (JSON, `visnav_missions::lander::traverse::TraverseScenario`;
+    /// default: the built-in one).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
+    /// Lander: the head's stereo calibration (OpenCV YAML/XML, `K1 D1 K2 D2 R T`, T in metres).
+    #[arg(long)]
+    pub calib: Option<PathBuf>,
+    /// Lander: on/off image sets to localize the rover in (`{"frames": [{"left_on",
+    /// "left_off", "right_on", "right_off"}]}`), one set per cycle; the node stops after the
+    /// last.
+    #[arg(long, conflicts_with_all = ["left", "right", "board"])]
+    pub sets: Option<PathBuf>,
+    /// Lander: the left camera (a V4L2 device such as /dev/video0).
+    #[arg(long, requires_all = ["right", "board"])]
+    pub left: Option<PathBuf>,
+    /// Lander: the right camera.
+    #[arg(long, requires_all = ["left", "board"])]
+    pub right: Option<PathBuf>,
+    /// Lander: the rover's marker board (a serial device such as /dev/ttyUSB0, 2400 8N1).
+    #[arg(long, requires_all = ["left", "right"])]
+    pub board: Option<PathBuf>,
+    /// Lander: the LED line, `line:LBM,LMF` in metres (default: the sets file's, else the
+    /// Micro-RoSA-2 line 0.10,0.30).
+    #[arg(long)]
+    pub constellation: Option<String>,
+    /// Print every message the process's nodes send as one JSON object per line on stdout.
+    #[arg(long)]
+    pub jsonl: bool,
     /// Listen on this loopback TCP port (with --connect: explicit endpoints on 127.0.0.1, no
     /// multicast). Without either, each node listens on its role's well-known loopback port
     /// (rover 7450, ground 7451, lander 7452) and connects to the others', so the nodes of one
@@ -62,7 +93,8 @@ pub struct Args {
     /// Record what each node of the process receives and sends to DIR/{node}.mcap.
     #[arg(long)]
     pub record: Option<PathBuf>,
-    /// Stop after this many seconds (default: run until killed).
+    /// Stop after this many seconds (default: run until killed, or until the lander's image
+    /// sets run out).
     #[arg(long)]
     pub duration: Option<f64>,
 }
@@ -79,15 +111,102 @@ pub fn scenario(path: Option<&std::path::Path>) -> Result<TraverseScenario> {
     }
 }
 
+/// The lander node of `args`: its source (the simulator, image sets, or the marker board and
+/// two cameras) and its calibration.
+pub fn lander_node(args: &Args, scenario: &TraverseScenario) -> Result<LanderNode> {
+    use visnav_missions::lander::source::SetFiles;
+    match (&args.sets, &args.left, &args.right, &args.board) {
+        (None, None, None, None) => {
+            if args.calib.is_some() {
+                bail!("--calib is for a lander on images (--sets, or --left --right --board)");
+            }
+            traverse::lander(scenario)
+        }
+        (Some(sets), None, None, None) => {
+            let calib = args
+                .calib
+                .as_deref()
+                .context("--sets needs the head's calibration: --calib stereo.yml")?;
+            let manifest =
+                SetsManifest::read(sets).with_context(|| format!("reading {}", sets.display()))?;
+            let line = super::localize::constellation(
+                args.constellation.as_deref(),
+                manifest.constellation.as_ref(),
+            )?;
+            let localizer = super::localize::localizer_for_sets(calib, &manifest, line)?;
+            Ok(LanderNode::new(
+                Box::new(SetFiles::new(OnOffSetFiles::new(manifest))),
+                localizer,
+            ))
+        }
+        (None, Some(left), Some(right), Some(board)) => {
+            let calib = args
+                .calib
+                .as_deref()
+                .context("the cameras need the head's calibration: --calib stereo.yml")?;
+            hardware_lander(calib, left, right, board, args.constellation.as_deref())
+        }
+        _ => bail!("give --sets, or --left, --right and --board together"),
+    }
+}
+
+#[cfg(feature = "v4l")]
+fn hardware_lander(
+    calib: &std::path::Path,
+    left: &std::path::Path,
+    right: &std::path::Path,
+    board: &std::path::Path,
+    constellation: Option<&str>,
+) -> Result<LanderNode> {
+    use visnav_io::markerboard::{MarkerBoard, MarkerBoardConfig};
+    use visnav_io::source::{CameraConfig, StereoPairConfig, V4l2StereoPair};
+    use visnav_missions::lander::source::BoardAndCameras;
+    let stereo = visnav_io::read_stereo(calib)
+        .with_context(|| format!("reading stereo calibration {}", calib.display()))?;
+    let camera = CameraConfig {
+        width: stereo
+            .image_size
+            .map_or(CameraConfig::default().width, |s| s.0),
+        height: stereo
+            .image_size
+            .map_or(CameraConfig::default().height, |s| s.1),
+        ..CameraConfig::default()
+    };
+    let rig = visnav_missions::lander::localizer::rig_from_calibration(
+        &stereo,
+        Some((camera.width, camera.height)),
+    )?;
+    let line = super::localize::constellation(constellation, None)?;
+    let localizer = visnav_missions::lander::LanderLocalizer::new(&rig, line)?;
+    let cameras = V4l2StereoPair::open(left, right, &camera, StereoPairConfig::default())
+        .context("opening the cameras")?;
+    let board = MarkerBoard::open(MarkerBoardConfig::new(board))
+        .with_context(|| format!("opening the marker board {}", board.display()))?;
+    Ok(LanderNode::new(
+        Box::new(BoardAndCameras::new(board, Box::new(cameras))),
+        localizer,
+    ))
+}
+
+#[cfg(not(feature = "v4l"))]
+fn hardware_lander(
+    _calib: &std::path::Path,
+    _left: &std::path::Path,
+    _right: &std::path::Path,
+    _board: &std::path::Path,
+    _constellation: Option<&str>,
+) -> Result<LanderNode> {
+    bail!(
+        "this visnav was built without V4L2 cameras; rebuild with \
+         `cargo build --release -p visnav --features v4l`"
+    )
+}
+
 /// The nodes of process `which`.
-#[cfg(feature = "zenoh")]
-pub fn nodes(
-    which: Which,
-    scenario: &TraverseScenario,
-) -> Result<Vec<Box<dyn visnav_bus::node::Node>>> {
-    Ok(match which {
+pub fn nodes(args: &Args, scenario: &TraverseScenario) -> Result<Vec<Box<dyn Node>>> {
+    Ok(match args.which {
         Which::Ground => vec![Box::new(traverse::ground(&traverse::plan(scenario)?))],
-        Which::Lander => vec![Box::new(traverse::lander(scenario)?)],
+        Which::Lander => vec![Box::new(lander_node(args, scenario)?)],
         Which::Rover => vec![
             Box::new(traverse::vehicle(scenario)?),
             Box::new(traverse::rover(scenario)?),
@@ -95,21 +214,10 @@ pub fn nodes(
     })
 }
 
-#[cfg(not(feature = "zenoh"))]
-pub fn run(_args: &Args) -> Result<()> {
-    bail!(
-        "this visnav was built without the Zenoh transport; rebuild with \
-         `cargo build --release -p visnav --features zenoh`"
-    )
-}
-
+/// The transport of the process: Zenoh (feature `zenoh`) with the endpoints `args` give.
 #[cfg(feature = "zenoh")]
-pub fn run(args: &Args) -> Result<()> {
-    use std::sync::atomic::AtomicBool;
-    use visnav_bus::node::{Clock, Runtime, SystemClock};
+fn transport(args: &Args, id: NodeId) -> Result<Option<Box<dyn Transport>>> {
     use visnav_bus::transport::{Bus, BusConfig, ZenohTransport};
-    let scenario = scenario(args.scenario.as_deref())?;
-    let nodes = nodes(args.which, &scenario)?;
     let config = match (&args.router, args.listen, args.connect.is_empty()) {
         (Some(r), _, _) => BusConfig::client(r),
         (None, None, true) => {
@@ -130,9 +238,66 @@ pub fn run(args: &Args) -> Result<()> {
         }
         (None, listen, _) => BusConfig::loopback(listen.unwrap_or(0), &args.connect),
     };
-    let id = nodes.last().map_or(visnav_bus::NodeId(0), |n| n.id());
     let bus = Bus::open(&config, id).context("joining the bus")?;
-    let mut runtime = Runtime::with_transport(Box::new(ZenohTransport::new(bus, 64)));
+    Ok(Some(Box::new(ZenohTransport::new(bus, 64))))
+}
+
+/// Without the `zenoh` feature a node runs alone: useful with `--jsonl` (a lander on image
+/// sets), nothing else to talk to.
+#[cfg(not(feature = "zenoh"))]
+fn transport(args: &Args, _id: NodeId) -> Result<Option<Box<dyn Transport>>> {
+    if args.router.is_some() || args.listen.is_some() || !args.connect.is_empty() {
+        bail!(
+            "this visnav was built without the Zenoh transport; rebuild with \
+             `cargo build --release -p visnav --features zenoh`"
+        );
+    }
+    if !args.jsonl {
+        tracing::warn!(
+            "built without the Zenoh transport: the node talks to no one (add --jsonl to see \
+             what it sends, or rebuild with --features zenoh)"
+        );
+    }
+    Ok(None)
+}
+
+/// One message as `--jsonl` prints it.
+fn message_json(now_ns: u64, topic: &str, message: &Message) -> serde_json::Value {
+    let body = match message {
+        Message::PoseFix(f) => serde_json::json!({
+            "position_m": f.position_in_reference_m,
+            "orientation": format!("{:?}", f.orientation),
+            "residual_m": f.residual_m,
+        }),
+        Message::Health(h) => serde_json::json!({
+            "state": format!("{:?}", h.state),
+            "reason": format!("{:?}", h.reason),
+            "packets_sent": h.packets_sent,
+            "packets_received": h.packets_received,
+            "packets_rejected": h.packets_rejected,
+            "detail": h.detail,
+        }),
+        other => serde_json::json!({ "debug": format!("{other:?}") }),
+    };
+    serde_json::json!({
+        "time_ns": now_ns,
+        "topic": topic,
+        "kind": message.kind().name(),
+        "message": body,
+    })
+}
+
+/// Runs `visnav node`.
+pub fn run(args: &Args) -> Result<()> {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use visnav_bus::node::{Clock, Runtime, SystemClock};
+    let scenario = scenario(args.scenario.as_deref())?;
+    let nodes = nodes(args, &scenario)?;
+    let id = nodes.last().map_or(NodeId(0), |n| n.id());
+    let mut runtime = match transport(args, id)? {
+        Some(t) => Runtime::with_transport(t),
+        None => Runtime::new(),
+    };
     if let Some(dir) = &args.record {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
@@ -148,7 +313,19 @@ pub fn run(args: &Args) -> Result<()> {
         .duration
         .map(|s| clock.now_ns() + (s.max(0.0) * 1e9) as u64);
     tracing::info!("{}: running", args.which.name());
-    let stats = runtime.run_realtime(&clock, end, &AtomicBool::new(false), |_, _, _| {})?;
+    let stop = AtomicBool::new(false);
+    let stats = runtime.run_realtime(&clock, end, &stop, |now_ns, topic, message| {
+        if args.jsonl {
+            println!("{}", message_json(now_ns, topic, message));
+        }
+        // A lander on image sets is done when they run out.
+        if let Message::Health(h) = message
+            && topic == topics::LANDER_HEALTH
+            && h.state == NodeState::Stopping
+        {
+            stop.store(true, Ordering::Relaxed);
+        }
+    })?;
     // The counters, as one JSON line on stdout (DESIGN.md: results on stdout).
     println!(
         "{}",
@@ -158,6 +335,7 @@ pub fn run(args: &Args) -> Result<()> {
             "sent": stats.sent,
             "received": stats.received,
             "rejected": stats.rejected,
+            "refused": stats.refused,
             "missed": stats.missed,
             "node_errors": stats.node_errors,
             "record_errors": stats.record_errors,

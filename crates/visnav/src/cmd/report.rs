@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use visnav_missions::common::plot::{Series, line_plot};
 use visnav_missions::lander::traverse::{TerrainPlan, TraverseResult};
-use visnav_missions::lander::{Evaluation, SimulatedLander};
+use visnav_missions::lander::{Evaluation, SensorNoise, SimulatedLander};
 
 /// Standard base64 (RFC 4648) of `bytes`.
 fn base64(bytes: &[u8]) -> String {
@@ -164,7 +164,7 @@ struct Frame {
 /// detections circled.
 fn sample_frame(dir: &Path, start: [f64; 3]) -> Result<Frame> {
     use visnav_detect::led::{Config, LedDetector};
-    let mut sim = SimulatedLander::new(true)?;
+    let mut sim = SimulatedLander::new(SensorNoise::On)?;
     sim.set_brightness_for_range(3.7)?;
     sim.place_pose(start[0], start[1], start[2]);
     let [on, off, _, _] = sim.capture_set([true; 3], 1)?;

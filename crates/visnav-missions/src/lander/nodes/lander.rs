@@ -8,7 +8,7 @@
 
 use crate::lander::source::{self, LedStereoSource, SimulatedSets};
 use crate::lander::topics;
-use crate::lander::{LanderLocalizer, SimulatedLander, calibration_with_error};
+use crate::lander::{LanderLocalizer, SensorNoise, SimulatedLander, calibration_with_error};
 use nalgebra::Vector3;
 use visnav_bus::node::{Input, Node, NodeError, NodeStatus, Output};
 use visnav_bus::{Message, NodeId, PoseFix};
@@ -56,7 +56,7 @@ impl LanderNode {
     /// The lander on the simulator: the default head (sensor noise on), calibrated with the
     /// error of `calibration_with_error(.., seed)`, its noise seeded with `seed`.
     pub fn simulated(seed: u64) -> anyhow::Result<Self> {
-        let mut sim = SimulatedLander::new(true)?;
+        let mut sim = SimulatedLander::new(SensorNoise::On)?;
         sim.set_brightness_for_range(4.0)?;
         let rig = calibration_with_error(sim.true_rig(), seed)?;
         let localizer = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2())?;

@@ -54,4 +54,3 @@ impl LedStereoSource for BoardAndCameras {
         Ok(())
     }
 }
-

@@ -65,4 +65,3 @@ impl LedStereoSource for SetFiles {
         Ok(())
     }
 }
-

@@ -21,8 +21,12 @@ use visnav_bus::Message;
 use visnav_image::Image;
 use visnav_pose::constellation::LineFix;
 
+mod board;
+mod files;
 mod simulated;
 
+pub use board::BoardAndCameras;
+pub use files::SetFiles;
 pub use simulated::SimulatedSets;
 
 /// One stereo frame: `[left, right]` grey images.
