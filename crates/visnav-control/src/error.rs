@@ -20,4 +20,29 @@ pub enum ControlError {
         /// The gate.
         gate: f64,
     },
+    /// A configuration field is out of range.
+    #[error("invalid config: {field} = {value}: {why}")]
+    InvalidConfig {
+        /// The field's name.
+        field: &'static str,
+        /// Its value (as a float for reporting).
+        value: f64,
+        /// What it must be.
+        why: &'static str,
+    },
+    /// A brightness level above the marker board's largest,
+    /// [`crate::brightness::MAX_LEVEL`].
+    #[error("brightness level {level} is out of range 0..={max}")]
+    LevelOutOfRange {
+        /// The level asked for.
+        level: u8,
+        /// The largest level.
+        max: u8,
+    },
+    /// A distance that is negative or not finite.
+    #[error("distance {distance_mm} mm is not a finite, non-negative distance")]
+    InvalidDistance {
+        /// The distance, millimetres.
+        distance_mm: f64,
+    },
 }

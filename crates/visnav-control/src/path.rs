@@ -53,6 +53,22 @@ impl GroundPath {
         &self.waypoints
     }
 
+    /// The point `along_m` metres along the path from its first waypoint, clamped to its ends
+    /// (zero-length segments are skipped).
+    pub fn point_along(&self, along_m: f64) -> Vector2<f64> {
+        let w = &self.waypoints;
+        let mut left = along_m.max(0.0);
+        for s in w.windows(2) {
+            let len = (s[1] - s[0]).norm();
+            if left <= len && len > 0.0 {
+                return s[0] + (s[1] - s[0]) * (left / len);
+            }
+            left -= len;
+        }
+        // A path has two or more waypoints, so `last` is never `None`.
+        w.last().copied().unwrap_or_else(Vector2::zeros)
+    }
+
     /// The nearest point of the path to `p`.
     pub fn locate(&self, p: Vector2<f64>) -> PathPosition {
         let total: f64 = self
