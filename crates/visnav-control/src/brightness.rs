@@ -162,7 +162,11 @@ impl BrightnessControllerConfig {
             Err(ControlError::InvalidConfig { field, value, why })
         };
         if !(self.target_peak.is_finite() && self.target_peak > 0.0) {
-            return bad("target_peak", self.target_peak, "must be finite and positive");
+            return bad(
+                "target_peak",
+                self.target_peak,
+                "must be finite and positive",
+            );
         }
         if !(self.saturation_peak.is_finite() && self.saturation_peak > self.target_peak) {
             return bad(
@@ -388,8 +392,7 @@ mod tests {
     #[test]
     fn saturated_spot_is_always_dimmed_and_lost_spot_brightened() {
         let mut c =
-            BrightnessController::new(BrightnessControllerConfig::default(), MAX_LEVEL)
-                .unwrap();
+            BrightnessController::new(BrightnessControllerConfig::default(), MAX_LEVEL).unwrap();
         let before = c.level();
         let after = c.update(Some(SpotMeasurement {
             peak: 255.0,

@@ -89,7 +89,11 @@ impl PurePursuitConfig {
         };
         let positive = |v: f64| v.is_finite() && v > 0.0;
         if !positive(self.lookahead_m) {
-            return bad("lookahead_m", self.lookahead_m, "must be finite and positive");
+            return bad(
+                "lookahead_m",
+                self.lookahead_m,
+                "must be finite and positive",
+            );
         }
         if !positive(self.yaw_gain) {
             return bad("yaw_gain", self.yaw_gain, "must be finite and positive");
@@ -178,7 +182,8 @@ impl PurePursuit {
         let target_m = path.point_along(location.along_m + c.lookahead_m);
         let to_target = target_m - estimate.xy();
         let heading_error_rad = wrap_to_pi(to_target.y.atan2(to_target.x) - estimate.z);
-        let arrived = !(location.remaining_m > c.arrival_distance_m);
+        // Not `remaining > arrival`, as the rover node had it: NaN counts as arrived.
+        let arrived = location.remaining_m <= c.arrival_distance_m || location.remaining_m.is_nan();
         let (forward_m_per_s, yaw_rate_rad_per_s) = if arrived {
             (0.0, 0.0)
         } else {
@@ -224,7 +229,11 @@ mod tests {
     use super::*;
 
     fn path(points: &[[f64; 2]]) -> GroundPath {
-        GroundPath::new(points.iter().map(|p| Vector2::new(p[0], p[1])).collect(), 0.5).unwrap()
+        GroundPath::new(
+            points.iter().map(|p| Vector2::new(p[0], p[1])).collect(),
+            0.5,
+        )
+        .unwrap()
     }
 
     fn pursuit() -> PurePursuit {
@@ -292,7 +301,11 @@ mod tests {
         let p = path(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]]);
         let s = pursuit().steer(&p, &Vector3::new(1.9, 0.0, 0.0), 0.15);
         assert_eq!(s.location.segment, 0);
-        assert!((s.target_m - Vector2::new(2.0, 0.2)).norm() < 1e-12, "{}", s.target_m);
+        assert!(
+            (s.target_m - Vector2::new(2.0, 0.2)).norm() < 1e-12,
+            "{}",
+            s.target_m
+        );
         // The target is ahead and to the left: atan2(0.2, 0.1).
         assert!((s.heading_error_rad - 0.2f64.atan2(0.1)).abs() < 1e-12);
         assert!(s.yaw_rate_rad_per_s > 0.0 && s.yaw_rate_rad_per_s <= 0.6);
@@ -457,10 +470,7 @@ mod tests {
             .rem_euclid(std::f64::consts::TAU)
             - std::f64::consts::PI;
         if !hazard && at.remaining_m > 0.05 {
-            Some((
-                speed_m_s * err.cos().max(0.0),
-                (1.5 * err).clamp(-0.6, 0.6),
-            ))
+            Some((speed_m_s * err.cos().max(0.0), (1.5 * err).clamp(-0.6, 0.6)))
         } else if hazard && err.abs() > HAZARD_TURN_MIN_ERROR_RAD && at.remaining_m > 0.05 {
             Some((0.0, (1.5 * err).clamp(-0.5, 0.5)))
         } else {
@@ -515,11 +525,8 @@ mod tests {
                 continue;
             };
             for _ in 0..10 {
-                let est = Vector3::new(
-                    uniform(-6.0, 6.0),
-                    uniform(-6.0, 6.0),
-                    uniform(-10.0, 10.0),
-                );
+                let est =
+                    Vector3::new(uniform(-6.0, 6.0), uniform(-6.0, 6.0), uniform(-10.0, 10.0));
                 let speed = uniform(0.0, 0.5);
                 for hazard in [false, true] {
                     let old = reference_step(&path, est, speed, hazard);

@@ -10,7 +10,8 @@
 //!   `R1 R2 P1 P2 Q`; `M1`/`M2` as OpenCV's `stereo_calib.cpp` writes them).
 //! - [`read_ros_camera_info`] / [`write_ros_camera_info`]: ROS `camera_info` YAML.
 //! - [`markerboard`]: the Micro-RoSA-2 marker board's RS232 protocol, driver (feature
-//!   `serial`, on by default), firmware emulator, brightness law and blink identification.
+//!   `serial`, on by default) and firmware emulator (the brightness law and loop are in
+//!   `visnav_control::brightness`, blink identification in `visnav_detect::led::blink`).
 //!
 //! Every reader returns a typed [`IoError`] that names the file, the key and the line; no input
 //! makes them panic.

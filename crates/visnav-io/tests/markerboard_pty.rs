@@ -270,43 +270,42 @@ fn the_driver_reconnects_to_a_running_emulator() {
     assert_eq!(emulator.reader().stats().io_errors, 0);
 }
 
+/// The board half of a blink cycle (the identification half is `visnav-detect`'s
+/// `tests/led_blink.rs`): a brightness level set explicitly (31, what the Micro-RoSA-2 law
+/// gives at 5 m, `visnav_control::brightness`) holds, and frame by frame the board lights
+/// exactly the LEDs the default code set (`0b011`, `0b101`, `0b110`, bit `k` lit in frame
+/// `k`; `visnav_detect::led::blink::BlinkCodeSet::three_leds`) lights.
 #[test]
-fn a_blink_cycle_through_the_board_identifies_the_leds() {
-    use visnav_io::markerboard::{BlinkCodeSet, BlinkIdConfig, BrightnessLaw, identify};
-
+fn a_blink_cycle_through_the_board_lights_each_frames_leds() {
     let emulator = MarkerBoardEmulator::spawn(true).unwrap();
     let reader = emulator.reader();
     let mut board = acked(&emulator);
-    let law = BrightnessLaw::default();
     board
-        .set_brightness(Ring::Outer, law.level(5000.0).unwrap())
+        .set_brightness(Ring::Outer, Brightness::new(31).unwrap())
         .unwrap();
     assert_eq!(reader.state().outer.level(), 31);
 
-    // A stand-in camera: each LED the emulator lights is a blob at its pixel, plus a glint.
-    let pixels = [[300.0, 250.0], [330.0, 251.0], [420.0, 255.0]];
-    let codes = BlinkCodeSet::three_leds();
-    let mut frames = Vec::new();
-    for k in 0..codes.frames() {
-        board.set_pattern(codes.pattern(k, Ring::Outer)).unwrap();
+    let codes: [u16; 3] = [0b011, 0b101, 0b110];
+    let expected_bits = [0b11_0000, 0b10_1000, 0b01_1000];
+    for (k, bits) in expected_bits.into_iter().enumerate() {
+        let lit = codes.map(|c| c & (1 << k) != 0);
+        let pattern = Pattern::on_ring(Ring::Outer, lit);
+        assert_eq!(pattern.bits(), bits, "frame {k}");
+        board.set_pattern(pattern).unwrap();
         let leds = reader.state();
-        let mut blobs = vec![[50.0, 60.0]];
         for position in MarkerPosition::ALL {
-            if leds.led_level(position, Ring::Outer) > 0.0 {
-                blobs.push(pixels[position.index()]);
-            }
+            assert_eq!(
+                leds.led_level(position, Ring::Outer) > 0.0,
+                lit[position.index()],
+                "frame {k}, {position:?}"
+            );
+            assert_eq!(leds.led_level(position, Ring::Inner), 0.0);
         }
-        frames.push(blobs);
     }
-    let id = identify(&codes, &frames, &BlinkIdConfig::default()).unwrap();
-    assert!(id.all_identified(), "{id:?}");
-    for position in MarkerPosition::ALL {
-        assert_eq!(
-            id.centroid(position.index()),
-            Some(pixels[position.index()])
-        );
-    }
-    assert_eq!(id.glints.len(), 1);
+    assert_eq!(
+        Pattern::on_ring(Ring::Inner, codes.map(|c| c & (1 << 2) != 0)).bits(),
+        0b00_0011
+    );
 }
 
 #[test]

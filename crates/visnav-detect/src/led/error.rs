@@ -46,4 +46,53 @@ pub enum LedError {
         /// What it must be.
         why: &'static str,
     },
+    /// A blink code set over fewer than 2 or more than `max` frames.
+    #[error("a blink code set needs 2..={max} frames, not {frames}")]
+    BlinkFrameCount {
+        /// The frames asked for.
+        frames: usize,
+        /// The most frames a code set may use.
+        max: usize,
+    },
+    /// A blink code set with no code.
+    #[error("a blink code set needs at least one code")]
+    NoBlinkCodes,
+    /// A blink code that is all-off, all-on, or has bits beyond the code set's frames.
+    #[error("blink code {code:#b} must be non-zero, not all-on and fit {frames} frames")]
+    InvalidBlinkCode {
+        /// The code.
+        code: u16,
+        /// The code set's frame count.
+        frames: usize,
+    },
+    /// A blink code given for two LEDs.
+    #[error("blink code {code:#b} is used twice")]
+    DuplicateBlinkCode {
+        /// The code.
+        code: u16,
+    },
+    /// More LEDs than any code set of at most `max_frames` frames has codes for.
+    #[error("no blink code set of at most {max_frames} frames has {leds} codes")]
+    TooManyBlinkLeds {
+        /// The LEDs asked for.
+        leds: usize,
+        /// The most frames a code set may use.
+        max_frames: usize,
+    },
+    /// Blink identification was given a different number of frames than its code set uses.
+    #[error("blink identification needs {expected} frames, got {got}")]
+    BlinkFrameMismatch {
+        /// The code set's frame count.
+        expected: usize,
+        /// The frames given.
+        got: usize,
+    },
+    /// A blob centroid with a NaN or infinite coordinate.
+    #[error("blob {index} of frame {frame} has a non-finite centroid")]
+    NonFiniteCentroid {
+        /// The frame.
+        frame: usize,
+        /// The blob's index in the frame.
+        index: usize,
+    },
 }

@@ -6,6 +6,8 @@
 //!   only the LEDs, whatever the scene (glints and bright rocks are in both frames and cancel).
 //! - [`LedDetector::detect_ir`]: the dock mission (AUDASS). A camera behind an IR-pass filter
 //!   sees three IR LEDs as the only bright spots of a single image.
+//! - [`blink`]: telling LEDs apart by their on/off codes over a few frames (blob tracks across
+//!   the frames, glints, merged and missing LEDs): [`blink::BlinkCodeSet`], [`blink::identify`].
 //!
 //! Both threshold at a level chosen from the image's histogram so that about the marker's
 //! expected pixel count lies above it (never below a floor, so noise alone gives nothing),
@@ -53,6 +55,7 @@
 //! # }
 //! ```
 
+pub mod blink;
 mod blob;
 mod config;
 pub mod detector;

@@ -28,28 +28,6 @@ pub enum MarkerBoardError {
         /// What is wrong.
         reason: String,
     },
-    /// A distance that is negative or not finite.
-    #[error("distance {distance_mm} mm is not a finite, non-negative distance")]
-    InvalidDistance {
-        /// The distance, millimetres.
-        distance_mm: f64,
-    },
-    /// A blink identification was given a different number of frames than its code set uses.
-    #[error("blink identification needs {expected} frames, got {got}")]
-    FrameCountMismatch {
-        /// The code set's frame count.
-        expected: usize,
-        /// The frames given.
-        got: usize,
-    },
-    /// A blob centroid with a NaN or infinite coordinate.
-    #[error("blob {index} of frame {frame} has a non-finite centroid")]
-    NonFiniteCentroid {
-        /// The frame.
-        frame: usize,
-        /// The blob's index in the frame.
-        index: usize,
-    },
     /// The serial port could not be opened (missing device, no permission, in use).
     #[error("cannot open marker board port {path}: {reason}")]
     Open {

@@ -6,15 +6,17 @@
 //!
 //! - [`protocol`]: the command bytes ([`Command`], [`Pattern`], [`Brightness`], [`encode`],
 //!   [`decode`]) and the LED state [`BoardState`], with the command table and bit order.
-//! - [`brightness`]: the paper's open-loop law [`BrightnessLaw`] (brightness from distance) and
-//!   the closed loop [`BrightnessController`] on the imaged spot.
-//! - [`blink`]: identifying LEDs by their on/off codes over three frames
-//!   ([`BlinkCodeSet`], [`identify`]).
+//! - [`Pattern::on_ring`]: the pattern that lights given LEDs on one ring, what a blink code
+//!   set's frame is on the board (`Pattern::on_ring(ring, codes.lit(frame))` with
+//!   `visnav_detect::led::blink::BlinkCodeSet`).
 //! - With the `serial` feature (on by default): the driver `MarkerBoard` on the `serialport`
 //!   crate, and `MarkerBoardEmulator`, the board's firmware on a pseudo-terminal for tests and
 //!   for the simulator (unix only).
 //!
-//! Everything but the driver and the emulator is pure logic and builds without the feature.
+//! Everything but the driver and the emulator is pure logic and builds without the feature. What
+//! to do with the LEDs lives with the algorithms: the brightness law and loop in
+//! `visnav_control::brightness` (levels as `u8`; [`Brightness::new`] makes a command's level),
+//! identifying LEDs by their blink codes in `visnav_detect::led::blink`.
 //!
 //! ```
 //! use visnav_io::markerboard::{Command, Brightness, decode, encode};
@@ -25,8 +27,6 @@
 //! # Ok::<(), visnav_io::markerboard::MarkerBoardError>(())
 //! ```
 
-pub mod blink;
-pub mod brightness;
 #[cfg(feature = "serial")]
 mod driver;
 #[cfg(all(feature = "serial", unix))]
@@ -34,13 +34,6 @@ mod emulator;
 mod error;
 pub mod protocol;
 
-pub use blink::{
-    AmbiguousLed, BlinkCodeSet, BlinkIdConfig, BlinkIdentification, BlinkTrack, IdentifiedLed,
-    MergedBlob, identify,
-};
-pub use brightness::{
-    BrightnessController, BrightnessControllerConfig, BrightnessLaw, SpotMeasurement,
-};
 #[cfg(feature = "serial")]
 pub use driver::{BAUD_RATE, LineSettings, MarkerBoard, MarkerBoardConfig, NAK};
 #[cfg(all(feature = "serial", unix))]

@@ -111,6 +111,9 @@ impl Pattern {
 
     /// The pattern that lights, on `ring`, exactly the positions in `lit` (indexed by
     /// [`MarkerPosition::index`]) and nothing on the other ring.
+    ///
+    /// A blink code set's frame `k` on the board is
+    /// `Pattern::on_ring(ring, codes.lit(k))` (`visnav_detect::led::blink::BlinkCodeSet::lit`).
     pub fn on_ring(ring: Ring, lit: [bool; 3]) -> Pattern {
         MarkerPosition::ALL
             .iter()

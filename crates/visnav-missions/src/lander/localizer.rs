@@ -3,10 +3,10 @@
 use anyhow::{Context, Result, anyhow, bail};
 use nalgebra::Point2;
 use serde::Serialize;
+use visnav_control::brightness::SpotMeasurement;
 use visnav_detect::led::{Config as LedConfig, LedDetector};
 use visnav_geom::StereoRig;
 use visnav_image::ImageView;
-use visnav_io::markerboard::SpotMeasurement;
 use visnav_pose::constellation::{
     LineConstellation, LineFitConfig, LineFix, StereoConfig, StereoLineLocalizer,
 };

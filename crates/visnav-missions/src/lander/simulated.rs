@@ -5,11 +5,11 @@ use super::localizer::{FixMode, LanderLocalizer};
 use anyhow::{Context, Result, anyhow};
 use nalgebra::{Isometry3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use std::time::{Duration, Instant};
+use visnav_control::brightness::BrightnessLaw;
 use visnav_geom::StereoRig;
 use visnav_image::Image;
 use visnav_io::markerboard::{
-    BrightnessLaw, MarkerBoard, MarkerBoardConfig, MarkerBoardEmulator, MarkerPosition, Pattern,
-    Ring,
+    Brightness, MarkerBoard, MarkerBoardConfig, MarkerBoardEmulator, MarkerPosition, Pattern, Ring,
 };
 use visnav_pose::constellation::LineFix;
 use visnav_sim::render::{GroundPlane, Led, RenderConfig, Renderer, Scene};
@@ -207,7 +207,7 @@ impl SimulatedLander {
     pub fn set_brightness_for_range(&mut self, range_m: f64) -> Result<()> {
         let level = BrightnessLaw::default().level(range_m * 1000.0)?;
         self.board
-            .set_brightness(Ring::Outer, level)
+            .set_brightness(Ring::Outer, Brightness::new(level)?)
             .context("marker board: brightness")?;
         Ok(())
     }

@@ -7,9 +7,8 @@ use anyhow::{Context, Result};
 use nalgebra::Vector3;
 use serde::Serialize;
 use std::time::Duration;
-use visnav_io::markerboard::{
-    BrightnessController, BrightnessControllerConfig, BrightnessLaw, Ring,
-};
+use visnav_control::brightness::{BrightnessController, BrightnessControllerConfig, BrightnessLaw};
+use visnav_io::markerboard::{Brightness, Ring};
 use visnav_pose::constellation::{LineConstellation, LineFix};
 use visnav_sim::rng::SimRng;
 
@@ -80,7 +79,7 @@ pub fn track(
             BrightnessLaw::default().level(range * 1000.0)?
         };
         sim.board()
-            .set_brightness(Ring::Outer, level)
+            .set_brightness(Ring::Outer, Brightness::new(level)?)
             .context("marker board: brightness")?;
         let measured = sim.measure(
             &mut localizer,
@@ -101,7 +100,7 @@ pub fn track(
                     error: None,
                     mode: Some(mode),
                     true_range_m,
-                    brightness: level.level(),
+                    brightness: level,
                     spot_peak,
                 }
             }
@@ -112,7 +111,7 @@ pub fn track(
                 mode: None,
                 error_m: None,
                 true_range_m,
-                brightness: level.level(),
+                brightness: level,
                 spot_peak,
             },
         };

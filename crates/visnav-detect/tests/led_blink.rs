@@ -1,12 +1,13 @@
-//! Property tests of blink identification: well-separated LEDs, glints, motion, shuffled blob
-//! order and a lost detection are never misidentified.
+//! Blink identification: a cycle as the marker board lights it, and property tests
+//! (well-separated LEDs, glints, motion, shuffled blob order and a lost detection are never
+//! misidentified).
 #![allow(
     clippy::unwrap_used,
     reason = "test helpers outside #[test] fns unwrap"
 )]
 
 use proptest::prelude::*;
-use visnav_io::markerboard::{BlinkCodeSet, BlinkIdConfig, identify};
+use visnav_detect::led::blink::{BlinkCodeSet, BlinkIdConfig, identify};
 
 /// Points at least `min_sep` apart in a 640x480 image (rejection with a fixed candidate list).
 fn separated(candidates: &[(f64, f64)], min_sep: f64, count: usize) -> Option<Vec<[f64; 2]>> {
@@ -24,6 +25,32 @@ fn separated(candidates: &[(f64, f64)], min_sep: f64, count: usize) -> Option<Ve
 
 fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// The identification half of a blink cycle through the marker board (the board half, that it
+/// lights what `BlinkCodeSet::lit` says, is `visnav-io`'s `markerboard_pty.rs`): a stand-in
+/// camera sees each lit LED as a blob at its pixel, plus a glint in every frame.
+#[test]
+fn a_blink_cycle_as_the_board_lights_it_identifies_the_leds() {
+    let pixels = [[300.0, 250.0], [330.0, 251.0], [420.0, 255.0]];
+    let codes = BlinkCodeSet::three_leds();
+    let mut frames = Vec::new();
+    for k in 0..codes.frames() {
+        let lit: [bool; 3] = codes.lit(k);
+        let mut blobs = vec![[50.0, 60.0]];
+        for (pixel, on) in pixels.iter().zip(lit) {
+            if on {
+                blobs.push(*pixel);
+            }
+        }
+        frames.push(blobs);
+    }
+    let id = identify(&codes, &frames, &BlinkIdConfig::default()).unwrap();
+    assert!(id.all_identified(), "{id:?}");
+    for (led, pixel) in pixels.iter().enumerate() {
+        assert_eq!(id.centroid(led), Some(*pixel));
+    }
+    assert_eq!(id.glints.len(), 1);
 }
 
 proptest! {

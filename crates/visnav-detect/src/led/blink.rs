@@ -34,8 +34,28 @@
 //! same code) and unexplained tracks. A track that misses frames is still assigned when exactly
 //! one unidentified LED's code explains it; the LED is then marked incomplete. LEDs with no
 //! track are listed as missing. Pure logic; no input makes it panic.
+//!
+//! **Driving the board.** This module knows nothing of the marker board. The board's pattern
+//! for frame `k` is `visnav_io::markerboard::Pattern::on_ring(ring, codes.lit(k))`:
+//! [`BlinkCodeSet::lit`] gives the lit flags of the first LEDs (LED `i` at the board's marker
+//! position `i`; the board has three).
+//!
+//! ```
+//! use visnav_detect::led::blink::{BlinkCodeSet, BlinkIdConfig, identify};
+//! let codes = BlinkCodeSet::three_leds();
+//! assert_eq!(codes.lit::<3>(0), [true, true, false]);
+//! // Three LEDs at their pixels, each seen in the frames its code lights it.
+//! let leds = [[100.0, 200.0], [140.0, 205.0], [260.0, 215.0]];
+//! let frames: Vec<Vec<[f64; 2]>> = (0..codes.frames())
+//!     .map(|k| (0..3).filter(|&l| codes.is_lit(l, k)).map(|l| leds[l]).collect())
+//!     .collect();
+//! let id = identify(&codes, &frames, &BlinkIdConfig::default())?;
+//! assert!(id.all_identified());
+//! assert_eq!(id.centroid(2), Some(leds[2]));
+//! # Ok::<(), visnav_detect::led::LedError>(())
+//! ```
 
-use super::{MarkerBoardError, MarkerPosition, Pattern, Ring};
+use super::LedError;
 
 /// The most frames a code set may use.
 pub const MAX_BLINK_FRAMES: usize = 16;
@@ -50,25 +70,23 @@ pub struct BlinkCodeSet {
 impl BlinkCodeSet {
     /// A code set over `frames` frames (2..=16). The codes must be distinct, use only the
     /// `frames` low bits, and be neither all-off nor all-on.
-    pub fn new(frames: usize, codes: Vec<u16>) -> Result<BlinkCodeSet, MarkerBoardError> {
-        let bad = |reason: String| Err(MarkerBoardError::InvalidConfig { reason });
+    pub fn new(frames: usize, codes: Vec<u16>) -> Result<BlinkCodeSet, LedError> {
         if !(2..=MAX_BLINK_FRAMES).contains(&frames) {
-            return bad(format!(
-                "a blink code set needs 2..=16 frames, not {frames}"
-            ));
+            return Err(LedError::BlinkFrameCount {
+                frames,
+                max: MAX_BLINK_FRAMES,
+            });
         }
         if codes.is_empty() {
-            return bad("a blink code set needs at least one code".to_owned());
+            return Err(LedError::NoBlinkCodes);
         }
         let all = all_frames(frames);
         for (i, &c) in codes.iter().enumerate() {
             if c == 0 || c & !all != 0 || c == all {
-                return bad(format!(
-                    "blink code {c:#b} must be non-zero, not all-on and fit {frames} frames"
-                ));
+                return Err(LedError::InvalidBlinkCode { code: c, frames });
             }
             if codes.iter().take(i).any(|&d| d == c) {
-                return bad(format!("blink code {c:#b} is used twice"));
+                return Err(LedError::DuplicateBlinkCode { code: c });
             }
         }
         Ok(BlinkCodeSet { frames, codes })
@@ -86,7 +104,7 @@ impl BlinkCodeSet {
     /// The shortest constant-weight code set for `leds` LEDs: the fewest frames `N` (at least
     /// 2) with `C(N, ceil(N/2)) >= leds` codes of weight `ceil(N/2)`, taken in increasing order.
     /// Any two differ in at least two frames and none is all-on or all-off.
-    pub fn minimal(leds: usize) -> Result<BlinkCodeSet, MarkerBoardError> {
+    pub fn minimal(leds: usize) -> Result<BlinkCodeSet, LedError> {
         for frames in 2..=MAX_BLINK_FRAMES {
             let weight = frames.div_ceil(2) as u32;
             let codes: Vec<u16> = (1..all_frames(frames))
@@ -97,8 +115,9 @@ impl BlinkCodeSet {
                 return BlinkCodeSet::new(frames, codes);
             }
         }
-        Err(MarkerBoardError::InvalidConfig {
-            reason: format!("no blink code set of at most 16 frames has {leds} codes"),
+        Err(LedError::TooManyBlinkLeds {
+            leds,
+            max_frames: MAX_BLINK_FRAMES,
         })
     }
 
@@ -134,12 +153,11 @@ impl BlinkCodeSet {
         best
     }
 
-    /// The board pattern for frame `frame`: the LEDs lit in that frame on `ring`, LED `i` at
-    /// marker position `i` (LEDs past the third are not on the board and are ignored).
-    pub fn pattern(&self, frame: usize, ring: Ring) -> Pattern {
-        MarkerPosition::ALL.iter().fold(Pattern::OFF, |p, &pos| {
-            p.with(pos, ring, self.is_lit(pos.index(), frame))
-        })
+    /// Whether each of LEDs `0..N` is lit in frame `frame` (false for LEDs past the code set
+    /// and for a frame out of range; LEDs past `N` are left out). With `N = 3` this is what the
+    /// marker board takes: `visnav_io::markerboard::Pattern::on_ring(ring, codes.lit(frame))`.
+    pub fn lit<const N: usize>(&self, frame: usize) -> [bool; N] {
+        std::array::from_fn(|led| self.is_lit(led, frame))
     }
 }
 
@@ -147,7 +165,7 @@ fn all_frames(frames: usize) -> u16 {
     ((1u32 << frames) - 1) as u16
 }
 
-/// Tolerances of [`identify`].
+/// Tolerances of [`identify`], with [`Default`] and a validating [`BlinkIdConfig::new`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BlinkIdConfig {
     /// How far, pixels, a blob may be from a track's mean centroid to join it (the image motion
@@ -164,6 +182,31 @@ impl Default for BlinkIdConfig {
             match_radius_px: 6.0,
             glint_tolerance_px: 1.0,
         }
+    }
+}
+
+impl BlinkIdConfig {
+    /// A config that [`validate`](Self::validate) accepts, or the first field that is wrong.
+    pub fn new(config: BlinkIdConfig) -> Result<BlinkIdConfig, LedError> {
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// Checks that both radii are non-negative (not NaN); the error names the field.
+    pub fn validate(&self) -> Result<(), LedError> {
+        for (field, value) in [
+            ("match_radius_px", self.match_radius_px),
+            ("glint_tolerance_px", self.glint_tolerance_px),
+        ] {
+            if value.is_nan() || value < 0.0 {
+                return Err(LedError::InvalidConfig {
+                    field,
+                    value,
+                    why: "must be non-negative",
+                });
+            }
+        }
+        Ok(())
     }
 }
 
@@ -284,9 +327,9 @@ pub fn identify<F: AsRef<[[f64; 2]]>>(
     codes: &BlinkCodeSet,
     frames: &[F],
     config: &BlinkIdConfig,
-) -> Result<BlinkIdentification, MarkerBoardError> {
+) -> Result<BlinkIdentification, LedError> {
     if frames.len() != codes.frames() {
-        return Err(MarkerBoardError::FrameCountMismatch {
+        return Err(LedError::BlinkFrameMismatch {
             expected: codes.frames(),
             got: frames.len(),
         });
@@ -297,14 +340,10 @@ pub fn identify<F: AsRef<[[f64; 2]]>>(
             .iter()
             .position(|p| !(p[0].is_finite() && p[1].is_finite()))
         {
-            return Err(MarkerBoardError::NonFiniteCentroid { frame, index });
+            return Err(LedError::NonFiniteCentroid { frame, index });
         }
     }
-    if !(config.match_radius_px >= 0.0 && config.glint_tolerance_px >= 0.0) {
-        return Err(MarkerBoardError::InvalidConfig {
-            reason: "blink radii must be non-negative".to_owned(),
-        });
-    }
+    config.validate()?;
 
     // Link blobs into tracks, frame by frame, nearest pair first (ties by index: deterministic).
     let n_frames = codes.frames();
@@ -501,23 +540,42 @@ mod tests {
         let three = BlinkCodeSet::three_leds();
         assert_eq!(BlinkCodeSet::minimal(3).unwrap(), three);
         assert_eq!(three.min_distance(), 2);
-        assert_eq!(three.pattern(0, Ring::Outer).bits(), 0b11_0000);
-        assert_eq!(three.pattern(1, Ring::Outer).bits(), 0b10_1000);
-        assert_eq!(three.pattern(2, Ring::Inner).bits(), 0b00_0011);
+        // The lit flags the marker board's patterns are made of (LED i at position i).
+        assert_eq!(three.lit::<3>(0), [true, true, false]);
+        assert_eq!(three.lit::<3>(1), [true, false, true]);
+        assert_eq!(three.lit::<3>(2), [false, true, true]);
+        assert_eq!(three.lit::<4>(0), [true, true, false, false]);
+        assert_eq!(three.lit::<2>(3), [false, false]);
         // Nanokhod needed five images for four markers; this scheme needs four.
         let four = BlinkCodeSet::minimal(4).unwrap();
         assert_eq!(four.frames(), 4);
         assert_eq!(four.min_distance(), 2);
         assert_eq!(BlinkCodeSet::minimal(1).unwrap().frames(), 2);
         assert_eq!(BlinkCodeSet::minimal(10).unwrap().frames(), 5);
-        assert!(BlinkCodeSet::minimal(20_000).is_err());
-        assert!(BlinkCodeSet::new(3, vec![0b111]).is_err());
-        assert!(BlinkCodeSet::new(3, vec![0]).is_err());
-        assert!(BlinkCodeSet::new(3, vec![0b1000]).is_err());
-        assert!(BlinkCodeSet::new(3, vec![1, 1]).is_err());
-        assert!(BlinkCodeSet::new(1, vec![1]).is_err());
-        assert!(BlinkCodeSet::new(17, vec![1]).is_err());
-        assert!(BlinkCodeSet::new(3, vec![]).is_err());
+        assert_eq!(
+            BlinkCodeSet::minimal(20_000),
+            Err(LedError::TooManyBlinkLeds {
+                leds: 20_000,
+                max_frames: 16
+            })
+        );
+        for (code, frames) in [(0b111, 3), (0, 3), (0b1000, 3)] {
+            assert_eq!(
+                BlinkCodeSet::new(frames, vec![code]),
+                Err(LedError::InvalidBlinkCode { code, frames })
+            );
+        }
+        assert_eq!(
+            BlinkCodeSet::new(3, vec![1, 1]),
+            Err(LedError::DuplicateBlinkCode { code: 1 })
+        );
+        for frames in [1, 17] {
+            assert_eq!(
+                BlinkCodeSet::new(frames, vec![1]),
+                Err(LedError::BlinkFrameCount { frames, max: 16 })
+            );
+        }
+        assert_eq!(BlinkCodeSet::new(3, vec![]), Err(LedError::NoBlinkCodes));
     }
 
     #[test]
@@ -621,7 +679,7 @@ mod tests {
         let two: Vec<Vec<[f64; 2]>> = vec![vec![], vec![]];
         assert!(matches!(
             identify(&codes, &two, &cfg),
-            Err(MarkerBoardError::FrameCountMismatch {
+            Err(LedError::BlinkFrameMismatch {
                 expected: 3,
                 got: 2
             })
@@ -629,7 +687,7 @@ mod tests {
         let nan = vec![vec![], vec![[1.0, f64::NAN]], vec![]];
         assert!(matches!(
             identify(&codes, &nan, &cfg),
-            Err(MarkerBoardError::NonFiniteCentroid { frame: 1, index: 0 })
+            Err(LedError::NonFiniteCentroid { frame: 1, index: 0 })
         ));
         let empty: Vec<Vec<[f64; 2]>> = vec![vec![]; 3];
         let id = identify(&codes, &empty, &cfg).unwrap();
@@ -638,7 +696,25 @@ mod tests {
             match_radius_px: f64::NAN,
             ..cfg
         };
-        assert!(identify(&codes, &empty, &bad_cfg).is_err());
+        assert!(matches!(
+            identify(&codes, &empty, &bad_cfg),
+            Err(LedError::InvalidConfig {
+                field: "match_radius_px",
+                ..
+            })
+        ));
+        let bad_glint = BlinkIdConfig {
+            glint_tolerance_px: -1.0,
+            ..cfg
+        };
+        assert!(matches!(
+            BlinkIdConfig::new(bad_glint),
+            Err(LedError::InvalidConfig {
+                field: "glint_tolerance_px",
+                ..
+            })
+        ));
+        assert_eq!(BlinkIdConfig::new(cfg), Ok(cfg));
     }
 
     #[test]
