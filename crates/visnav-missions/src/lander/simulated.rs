@@ -12,8 +12,7 @@ use std::time::Duration;
 use visnav_geom::StereoRig;
 use visnav_image::Image;
 use visnav_io::markerboard::{
-    BrightnessLaw, MarkerBoard, MarkerBoardConfig, MarkerBoardEmulator, MarkerPosition, Pattern,
-    Ring,
+    MarkerBoard, MarkerBoardConfig, MarkerBoardEmulator, MarkerPosition, Pattern, Ring,
 };
 use visnav_sim::lander::{LanderSim, LanderSimConfig};
 
@@ -143,11 +142,7 @@ impl SimulatedLander {
 
     /// Sets the outer LEDs' brightness from the paper's law for a range (metres).
     pub fn set_brightness_for_range(&mut self, range_m: f64) -> Result<()> {
-        let level = BrightnessLaw::default().level(range_m * 1000.0)?;
-        self.board
-            .set_brightness(Ring::Outer, level)
-            .context("marker board: brightness")?;
-        Ok(())
+        source::set_brightness_for_range(&mut self.board, range_m)
     }
 
     /// One measurement cycle, its noise seeded from `cycle_seed` ([`frame_seed`]): an on/off

@@ -1,12 +1,12 @@
 //! `visnav localize stereo`: LED-line fixes from on/off image sets of a calibrated stereo head.
 
 use anyhow::{Context, Result, anyhow, bail};
-use serde::Deserialize;
 use serde_json::json;
 use std::path::{Path, PathBuf};
-use visnav_geom::StereoRig;
+use visnav_io::source::{ConstellationSpec, OnOffSetFiles, SetsManifest};
 use visnav_missions::lander::LanderLocalizer;
-use visnav_pose::constellation::LineConstellation;
+use visnav_missions::lander::localizer::rig_from_calibration;
+use visnav_pose::constellation::{LineConstellation, LineFix};
 
 /// Subcommands of `visnav localize`.
 #[derive(Debug, clap::Subcommand)]

@@ -11,6 +11,7 @@ use visnav_bus::{
     Path, PoseFix, RoverStatus,
 };
 use visnav_control::ekf::{EkfConfig, GroundFix, RoverEkf};
+use visnav_control::guidance::{PurePursuit, PurePursuitConfig};
 use visnav_control::path::GroundPath;
 use visnav_control::supervisor::{Mode, SafeReason, Supervisor, SupervisorConfig};
 
@@ -20,17 +21,13 @@ pub const COMMAND_LIFETIME_NS: u64 = 200_000_000;
 pub const ROVER_PERIOD_NS: u64 = 100_000_000;
 /// The rover node's id on the bus.
 pub const ROVER_ID: NodeId = NodeId(3);
-/// How far along the path, beyond the nearest point, the rover aims, metres.
-pub const LOOKAHEAD_M: f64 = 0.3;
-/// Stopped before an obstacle, the rover turns on the spot toward its path when the path's
-/// direction is this far from its heading (the hazard sensor's half-angle and a margin).
-pub const HAZARD_TURN_MIN_ERROR_RAD: f64 = 0.4;
 
 /// The rover node.
 #[derive(Debug)]
 pub struct RoverNode {
     ekf: RoverEkf,
     supervisor: Supervisor,
+    pursuit: PurePursuit,
     path: Option<(u32, GroundPath)>,
     world_from_left: Isometry3<f64>,
     speed_m_s: f64,
@@ -52,6 +49,7 @@ impl RoverNode {
                 Matrix3::from_diagonal(&Vector3::new(0.05, 0.05, 0.05)),
             )?,
             supervisor: Supervisor::new(SupervisorConfig::default()),
+            pursuit: PurePursuit::new(PurePursuitConfig::default())?,
             path: None,
             world_from_left,
             speed_m_s: 0.15,
@@ -160,65 +158,43 @@ impl RoverNode {
         }
     }
 
-    /// The command for `now_ns`: drive toward the path (pure pursuit on the estimate), or stop.
+    /// The command for `now_ns`: drive toward the path (pure pursuit on the estimate,
+    /// `visnav_control::guidance`), turn on the spot out of a hazard stop, or stop.
     pub fn step(&mut self, now_ns: u64) -> ActuatorCommand {
         let est = self.ekf.state();
-        let Some((_, path)) = self.path.as_ref() else {
-            return ActuatorCommand {
-                issued_ns: now_ns,
-                expires_ns: now_ns + COMMAND_LIFETIME_NS,
-                actuation: Actuation::Stop,
-            };
+        let stop = ActuatorCommand {
+            issued_ns: now_ns,
+            expires_ns: now_ns + COMMAND_LIFETIME_NS,
+            actuation: Actuation::Stop,
         };
-        let at = path.locate(est.xy());
-        let mode = self
-            .supervisor
-            .evaluate(now_ns, at.cross_track_m, path.off_track_margin_m);
-        let w = path.waypoints();
-        // Pure pursuit: aim at the point LOOKAHEAD_M further along the path than the nearest
-        // one (around corners too), so a cross-track error is steered out, not just held.
-        let target = point_along(w, at.along_m + LOOKAHEAD_M) - est.xy();
-        let err = (target.y.atan2(target.x) - est.z + std::f64::consts::PI)
-            .rem_euclid(std::f64::consts::TAU)
-            - std::f64::consts::PI;
+        let Some((_, path)) = self.path.as_ref() else {
+            return stop;
+        };
+        let steering = self.pursuit.steer(path, &est, self.speed_m_s);
+        let mode = self.supervisor.evaluate(
+            now_ns,
+            steering.location.cross_track_m,
+            path.off_track_margin_m,
+        );
         let actuation = match mode {
-            // Slower the more the path turns away; on the spot beyond a right angle.
-            Mode::Drive if at.remaining_m > 0.05 => Actuation::Drive {
-                forward_m_per_s: self.speed_m_s * err.cos().max(0.0),
-                yaw_rate_rad_per_s: (1.5 * err).clamp(-0.6, 0.6),
+            Mode::Drive if !steering.arrived => Actuation::Drive {
+                forward_m_per_s: steering.forward_m_per_s,
+                yaw_rate_rad_per_s: steering.yaw_rate_rad_per_s,
             },
             // Stopped before an obstacle, with a path (a new plan around it) that leads out of
             // the hazard sensor's cone: turning on the spot is safe, and once the sensor looks
             // past the obstacle the rover drives on.
-            Mode::Safe(SafeReason::Hazard { .. })
-                if err.abs() > HAZARD_TURN_MIN_ERROR_RAD && at.remaining_m > 0.05 =>
-            {
-                Actuation::Drive {
+            Mode::Safe(SafeReason::Hazard { .. }) => self
+                .pursuit
+                .turn_in_place_rate(&steering)
+                .map_or(Actuation::Stop, |yaw_rate_rad_per_s| Actuation::Drive {
                     forward_m_per_s: 0.0,
-                    yaw_rate_rad_per_s: (1.5 * err).clamp(-0.5, 0.5),
-                }
-            }
+                    yaw_rate_rad_per_s,
+                }),
             _ => Actuation::Stop,
         };
-        ActuatorCommand {
-            issued_ns: now_ns,
-            expires_ns: now_ns + COMMAND_LIFETIME_NS,
-            actuation,
-        }
+        ActuatorCommand { actuation, ..stop }
     }
-}
-
-/// The point `along_m` metres along the polyline `w` (clamped to its ends).
-fn point_along(w: &[Vector2<f64>], along_m: f64) -> Vector2<f64> {
-    let mut left = along_m.max(0.0);
-    for s in w.windows(2) {
-        let len = (s[1] - s[0]).norm();
-        if left <= len && len > 0.0 {
-            return s[0] + (s[1] - s[0]) * (left / len);
-        }
-        left -= len;
-    }
-    w.last().copied().unwrap_or_else(Vector2::zeros)
 }
 
 impl RoverNode {

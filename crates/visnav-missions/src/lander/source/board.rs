@@ -2,7 +2,17 @@
 
 use super::{LedStereoSource, StereoImages};
 use anyhow::{Context, Result};
-use visnav_io::markerboard::{BrightnessLaw, MarkerBoard, Pattern, Ring};
+use visnav_control::brightness::BrightnessLaw;
+use visnav_io::markerboard::{Brightness, MarkerBoard, Pattern, Ring};
+
+/// Sets the outer LEDs' brightness from the paper's law for a rover at `range_m`.
+pub fn set_brightness_for_range(board: &mut MarkerBoard, range_m: f64) -> Result<()> {
+    let level = BrightnessLaw::default().level(range_m * 1000.0)?;
+    board
+        .set_brightness(Ring::Outer, Brightness::new(level)?)
+        .context("marker board: brightness")?;
+    Ok(())
+}
 use visnav_io::source::StereoSource;
 
 /// Hardware: the marker board lights the LEDs, the cameras take the frame.
@@ -47,10 +57,6 @@ impl LedStereoSource for BoardAndCameras {
     }
 
     fn set_brightness_for_range(&mut self, range_m: f64) -> Result<()> {
-        let level = BrightnessLaw::default().level(range_m * 1000.0)?;
-        self.board
-            .set_brightness(Ring::Outer, level)
-            .context("marker board: brightness")?;
-        Ok(())
+        set_brightness_for_range(&mut self.board, range_m)
     }
 }

@@ -25,7 +25,7 @@ mod board;
 mod files;
 mod simulated;
 
-pub use board::BoardAndCameras;
+pub use board::{BoardAndCameras, set_brightness_for_range};
 pub use files::SetFiles;
 pub use simulated::SimulatedSets;
 

@@ -20,8 +20,30 @@
 //! [`BrightnessController`] closes the loop instead: from the last fix's measured spot (its peak
 //! grey value and its pixel count above threshold) it scales the brightness so that both come
 //! back to their targets. Pure logic, no I/O.
+//!
+//! Levels are plain `u8` in `0..=`[`MAX_LEVEL`], the marker board's six-bit brightness; this
+//! crate knows nothing of the board, so a caller that commands one converts a level with
+//! `visnav_io::markerboard::Brightness::new(level)`.
+//!
+//! ```
+//! use visnav_control::brightness::{
+//!     BrightnessController, BrightnessControllerConfig, BrightnessLaw, SpotMeasurement,
+//! };
+//! let law = BrightnessLaw::default();
+//! assert_eq!(law.level(5000.0)?, 31);
+//! let mut c =
+//!     BrightnessController::from_distance(BrightnessControllerConfig::default(), &law, 5000.0)?;
+//! // A saturated spot is always dimmed.
+//! let next = c.update(Some(SpotMeasurement { peak: 255.0, pixel_count: 40 }));
+//! assert!(next < 31);
+//! # Ok::<(), visnav_control::ControlError>(())
+//! ```
 
-use super::{Brightness, MAX_BRIGHTNESS, MarkerBoardError};
+use crate::ControlError;
+
+/// The largest brightness level: the marker board's six-bit brightness (`10xxxxxx` /
+/// `11xxxxxx` commands), 0 dark, 63 the brightest.
+pub const MAX_LEVEL: u8 = 63;
 
 /// The brightness law `b(d) = c2 d^2 + c1 d + c0` (d in millimetres), mapped to a level by
 /// `round(levels_per_unit * b)` clamped to 0..63.
@@ -57,9 +79,9 @@ impl BrightnessLaw {
 
     /// The board level for a camera-to-LED distance in millimetres: `b(d)` rounded to the
     /// nearest level and clamped to 0..63. A negative or non-finite distance is an error.
-    pub fn level(&self, distance_mm: f64) -> Result<Brightness, MarkerBoardError> {
+    pub fn level(&self, distance_mm: f64) -> Result<u8, ControlError> {
         if !distance_mm.is_finite() || distance_mm < 0.0 {
-            return Err(MarkerBoardError::InvalidDistance { distance_mm });
+            return Err(ControlError::InvalidDistance { distance_mm });
         }
         Ok(level_from_f64(
             self.levels_per_unit * self.value(distance_mm),
@@ -68,14 +90,14 @@ impl BrightnessLaw {
 }
 
 /// Rounds and clamps to 0..63 (NaN gives 0).
-fn level_from_f64(value: f64) -> Brightness {
+fn level_from_f64(value: f64) -> u8 {
     let clamped = if value.is_nan() {
         0.0
     } else {
-        value.round().clamp(0.0, f64::from(MAX_BRIGHTNESS))
+        value.round().clamp(0.0, f64::from(MAX_LEVEL))
     };
-    // In 0..=63 after the clamp, so the cast is exact.
-    Brightness::saturating(clamped as u8)
+    // In 0..=63 after the clamp, so the cast is exact (and the `min` a no-op).
+    (clamped as u8).min(MAX_LEVEL)
 }
 
 /// What the detector measured of one LED's spot in the last fix.
@@ -120,40 +142,72 @@ impl Default for BrightnessControllerConfig {
             gain: 0.7,
             max_step_ratio: 2.0,
             min_level: 1,
-            max_level: MAX_BRIGHTNESS,
+            max_level: MAX_LEVEL,
         }
     }
 }
 
 impl BrightnessControllerConfig {
-    /// Checks that the targets and limits can work.
-    pub fn validate(&self) -> Result<(), MarkerBoardError> {
-        let bad = |reason: &str| {
-            Err(MarkerBoardError::InvalidConfig {
-                reason: reason.to_owned(),
-            })
+    /// A config that [`validate`](Self::validate) accepts, or the first field that is wrong.
+    pub fn new(
+        config: BrightnessControllerConfig,
+    ) -> Result<BrightnessControllerConfig, ControlError> {
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// Checks that the targets and limits can work; the error names the field.
+    pub fn validate(&self) -> Result<(), ControlError> {
+        let bad = |field: &'static str, value: f64, why: &'static str| {
+            Err(ControlError::InvalidConfig { field, value, why })
         };
         if !(self.target_peak.is_finite() && self.target_peak > 0.0) {
-            return bad("target_peak must be finite and positive");
+            return bad(
+                "target_peak",
+                self.target_peak,
+                "must be finite and positive",
+            );
         }
         if !(self.saturation_peak.is_finite() && self.saturation_peak > self.target_peak) {
-            return bad("saturation_peak must be finite and above target_peak");
+            return bad(
+                "saturation_peak",
+                self.saturation_peak,
+                "must be finite and above target_peak",
+            );
         }
         if !(self.target_pixels.is_finite() && self.target_pixels > 0.0) {
-            return bad("target_pixels must be finite and positive");
+            return bad(
+                "target_pixels",
+                self.target_pixels,
+                "must be finite and positive",
+            );
         }
         if !(0.0..=1.0).contains(&self.peak_weight) {
-            return bad("peak_weight must be in 0..=1");
+            return bad("peak_weight", self.peak_weight, "must be in 0..=1");
         }
         if !(self.gain > 0.0 && self.gain <= 1.0) {
-            return bad("gain must be in (0, 1]");
+            return bad("gain", self.gain, "must be in (0, 1]");
         }
         if !(self.max_step_ratio.is_finite() && self.max_step_ratio > 1.0) {
-            return bad("max_step_ratio must be finite and above 1");
+            return bad(
+                "max_step_ratio",
+                self.max_step_ratio,
+                "must be finite and above 1",
+            );
         }
-        if self.min_level == 0 || self.min_level > self.max_level || self.max_level > MAX_BRIGHTNESS
-        {
-            return bad("levels must satisfy 1 <= min_level <= max_level <= 63");
+        if self.max_level > MAX_LEVEL {
+            return bad(
+                "max_level",
+                f64::from(self.max_level),
+                "must be at most 63 (the marker board's largest level)",
+            );
+        }
+        if self.min_level == 0 || self.min_level > self.max_level {
+            return bad(
+                "min_level",
+                f64::from(self.min_level),
+                "must be in 1..=max_level",
+            );
         }
         Ok(())
     }
@@ -176,12 +230,19 @@ pub struct BrightnessController {
 }
 
 impl BrightnessController {
-    /// A controller starting at `initial` (clamped to the config's levels).
+    /// A controller starting at `initial` (clamped to the config's levels). A level above
+    /// [`MAX_LEVEL`] is an error.
     pub fn new(
         config: BrightnessControllerConfig,
-        initial: Brightness,
-    ) -> Result<BrightnessController, MarkerBoardError> {
+        initial: u8,
+    ) -> Result<BrightnessController, ControlError> {
         config.validate()?;
+        if initial > MAX_LEVEL {
+            return Err(ControlError::LevelOutOfRange {
+                level: initial,
+                max: MAX_LEVEL,
+            });
+        }
         let mut c = BrightnessController { config, level: 0.0 };
         c.reset(initial);
         Ok(c)
@@ -192,13 +253,13 @@ impl BrightnessController {
         config: BrightnessControllerConfig,
         law: &BrightnessLaw,
         distance_mm: f64,
-    ) -> Result<BrightnessController, MarkerBoardError> {
+    ) -> Result<BrightnessController, ControlError> {
         BrightnessController::new(config, law.level(distance_mm)?)
     }
 
-    /// Restarts the loop at `level` (clamped to the config's levels).
-    pub fn reset(&mut self, level: Brightness) {
-        self.level = f64::from(level.level()).clamp(
+    /// Restarts the loop at `level` (clamped to the config's levels, so any `u8` will do).
+    pub fn reset(&mut self, level: u8) {
+        self.level = f64::from(level).clamp(
             f64::from(self.config.min_level),
             f64::from(self.config.max_level),
         );
@@ -210,13 +271,13 @@ impl BrightnessController {
     }
 
     /// The level to command now.
-    pub fn level(&self) -> Brightness {
+    pub fn level(&self) -> u8 {
         level_from_f64(self.level)
     }
 
     /// Takes the last fix's spot (`None`: not found) and returns the level to command next.
     /// Non-finite or non-positive measurements count as "not found".
-    pub fn update(&mut self, spot: Option<SpotMeasurement>) -> Brightness {
+    pub fn update(&mut self, spot: Option<SpotMeasurement>) -> u8 {
         let c = &self.config;
         let max_log_step = c.max_step_ratio.ln();
         let error = match spot {
@@ -256,30 +317,30 @@ mod tests {
         assert!((d_min - 815.4).abs() < 0.1);
         assert!(law.value(d_min) < law.value(d_min - 10.0));
         assert!(law.value(d_min) < law.value(d_min + 10.0));
-        assert_eq!(law.level(0.0).unwrap().level(), 3);
-        assert_eq!(law.level(d_min).unwrap().level(), 2);
+        assert_eq!(law.level(0.0).unwrap(), 3);
+        assert_eq!(law.level(d_min).unwrap(), 2);
         // 1.6885e-6 * 25e6 - 2.7536e-3 * 5000 + 2.7744 = 31.22
-        assert_eq!(law.level(5000.0).unwrap().level(), 31);
-        assert_eq!(law.level(6800.0).unwrap().level(), 62);
-        assert_eq!(law.level(7500.0).unwrap().level(), 63);
-        assert_eq!(law.level(1e9).unwrap().level(), 63);
+        assert_eq!(law.level(5000.0).unwrap(), 31);
+        assert_eq!(law.level(6800.0).unwrap(), 62);
+        assert_eq!(law.level(7500.0).unwrap(), 63);
+        assert_eq!(law.level(1e9).unwrap(), 63);
         for bad in [-1.0, f64::NAN, f64::INFINITY] {
             assert!(matches!(
                 law.level(bad),
-                Err(MarkerBoardError::InvalidDistance { .. })
+                Err(ControlError::InvalidDistance { .. })
             ));
         }
         let half = BrightnessLaw {
             levels_per_unit: 0.5,
             ..law
         };
-        assert_eq!(half.level(5000.0).unwrap().level(), 16);
+        assert_eq!(half.level(5000.0).unwrap(), 16);
     }
 
     /// A linear sensor: the peak is proportional to level / range^2 and clips at 255; the spot
     /// area grows with the peak.
-    fn plant(level: Brightness, range_m: f64) -> SpotMeasurement {
-        let irradiance = 100.0 * f64::from(level.level()) / (range_m * range_m);
+    fn plant(level: u8, range_m: f64) -> SpotMeasurement {
+        let irradiance = 100.0 * f64::from(level) / (range_m * range_m);
         SpotMeasurement {
             peak: irradiance.min(255.0),
             pixel_count: (irradiance * 0.06).round() as u32,
@@ -293,14 +354,14 @@ mod tests {
             ..Default::default()
         };
         for range_m in [2.0, 3.0, 4.0, 5.0] {
-            let mut c = BrightnessController::new(config, Brightness::MAX).unwrap();
+            let mut c = BrightnessController::new(config, MAX_LEVEL).unwrap();
             for _ in 0..20 {
                 let spot = plant(c.level(), range_m);
                 c.update(Some(spot));
             }
             let peak = plant(c.level(), range_m).peak;
             // One level is 1/L of the peak at level L; allow that quantisation.
-            let tol = 200.0 / f64::from(c.level().level()) + 1.0;
+            let tol = 200.0 / f64::from(c.level()) + 1.0;
             assert!((peak - 200.0).abs() <= tol, "range {range_m}: peak {peak}");
         }
     }
@@ -319,7 +380,7 @@ mod tests {
                 c.update(Some(plant(c.level(), range_m)));
             }
             let spot = plant(c.level(), range_m);
-            let tol = 200.0 / f64::from(c.level().level()) + 1.0;
+            let tol = 200.0 / f64::from(c.level()) + 1.0;
             assert!(
                 (spot.peak - 200.0).abs() <= tol,
                 "range {range_m}: {spot:?}"
@@ -331,8 +392,7 @@ mod tests {
     #[test]
     fn saturated_spot_is_always_dimmed_and_lost_spot_brightened() {
         let mut c =
-            BrightnessController::new(BrightnessControllerConfig::default(), Brightness::MAX)
-                .unwrap();
+            BrightnessController::new(BrightnessControllerConfig::default(), MAX_LEVEL).unwrap();
         let before = c.level();
         let after = c.update(Some(SpotMeasurement {
             peak: 255.0,
@@ -345,14 +405,14 @@ mod tests {
         for _ in 0..10 {
             c.update(None);
         }
-        assert_eq!(c.level(), Brightness::MAX);
+        assert_eq!(c.level(), MAX_LEVEL);
         // Garbage measurements count as not found, never panic.
         for peak in [f64::NAN, -1.0, 0.0, f64::INFINITY] {
             let l = c.update(Some(SpotMeasurement {
                 peak,
                 pixel_count: 0,
             }));
-            assert!(l.level() >= 1 && l.level() <= 63);
+            assert!((1..=63).contains(&l));
         }
     }
 
@@ -363,24 +423,24 @@ mod tests {
             max_level: 40,
             ..Default::default()
         };
-        let mut c = BrightnessController::new(config, Brightness::new(20).unwrap()).unwrap();
+        let mut c = BrightnessController::new(config, 20).unwrap();
         let l = c.update(Some(SpotMeasurement {
             peak: 1.0,
             pixel_count: 1,
         }));
-        assert_eq!(l.level(), 40);
+        assert_eq!(l, 40);
         for _ in 0..10 {
             c.update(Some(SpotMeasurement {
                 peak: 250.0,
                 pixel_count: 500,
             }));
         }
-        assert_eq!(c.level().level(), 4);
-        c.reset(Brightness::MAX);
-        assert_eq!(c.level().level(), 40);
+        assert_eq!(c.level(), 4);
+        c.reset(MAX_LEVEL);
+        assert_eq!(c.level(), 40);
         let from_law =
             BrightnessController::from_distance(config, &BrightnessLaw::default(), 5000.0).unwrap();
-        assert_eq!(from_law.level().level(), 31);
+        assert_eq!(from_law.level(), 31);
     }
 
     #[test]
@@ -404,9 +464,27 @@ mod tests {
             },
         ] {
             assert!(matches!(
-                BrightnessController::new(bad, Brightness::MAX),
-                Err(MarkerBoardError::InvalidConfig { .. })
+                BrightnessController::new(bad, MAX_LEVEL),
+                Err(ControlError::InvalidConfig { .. })
             ));
         }
+        // The error names the field.
+        assert!(matches!(
+            BrightnessControllerConfig::new(BrightnessControllerConfig { gain: 0.0, ..d }),
+            Err(ControlError::InvalidConfig { field: "gain", .. })
+        ));
+        assert!(matches!(
+            BrightnessControllerConfig::new(BrightnessControllerConfig { max_level: 64, ..d }),
+            Err(ControlError::InvalidConfig {
+                field: "max_level",
+                ..
+            })
+        ));
+        assert_eq!(BrightnessControllerConfig::new(d), Ok(d));
+        // A level the board does not have is an error, not a silent clamp.
+        assert_eq!(
+            BrightnessController::new(d, 64),
+            Err(ControlError::LevelOutOfRange { level: 64, max: 63 })
+        );
     }
 }
