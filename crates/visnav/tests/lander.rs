@@ -203,6 +203,66 @@ fn localize_stereo_cli_on_rendered_sets() {
         assert!((h[0] * h[0] + h[1] * h[1] + h[2] * h[2] - 1.0).abs() < 1e-9);
     }
     assert!(lines[3]["error"].as_str().unwrap().contains("missing.png"));
+
+    // The lander node on the same sets (no simulator, no marker board): one fix per set it
+    // can solve, equal to `visnav localize stereo`'s to the last bit, and the node stops by
+    // itself when the sets run out (the duration is only a bound).
+    let record = dir.join("record");
+    let node = Command::new(env!("CARGO_BIN_EXE_visnav"))
+        .args(["node", "lander", "--calib"])
+        .arg(dir.join("stereo.yml"))
+        .arg("--sets")
+        .arg(&sets_path)
+        .args(["--jsonl", "--duration", "30", "--record"])
+        .arg(&record)
+        // With Zenoh: a port of its own and no peers (no multicast), so nothing else hears it.
+        .args(if cfg!(feature = "zenoh") {
+            &["--listen", "0"][..]
+        } else {
+            &[][..]
+        })
+        .output()
+        .unwrap();
+    assert!(
+        node.status.success(),
+        "{}",
+        String::from_utf8_lossy(&node.stderr)
+    );
+    let sent: Vec<serde_json::Value> = String::from_utf8_lossy(&node.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let fixes: Vec<&serde_json::Value> = sent
+        .iter()
+        .filter(|m| m["kind"] == "pose_fix")
+        .map(|m| &m["message"]["position_m"])
+        .collect();
+    let expected: Vec<&serde_json::Value> =
+        lines.iter().take(3).map(|l| &l["position_m"]).collect();
+    assert_eq!(
+        fixes, expected,
+        "the node's fixes differ from localize stereo's"
+    );
+    let last_health = sent.iter().rev().find(|m| m["kind"] == "health").unwrap();
+    assert_eq!(last_health["message"]["state"], "Stopping", "{last_health}");
+    let counters = sent.last().unwrap();
+    assert_eq!(counters["node_errors"], 1, "{counters}"); // the set with a missing image
+    // Its recording replays identically from the same sets.
+    let replay = Command::new(env!("CARGO_BIN_EXE_visnav"))
+        .arg("replay")
+        .arg(record.join("lander.mcap"))
+        .arg("--calib")
+        .arg(dir.join("stereo.yml"))
+        .arg("--sets")
+        .arg(&sets_path)
+        .output()
+        .unwrap();
+    let report: serde_json::Value =
+        serde_json::from_str(String::from_utf8_lossy(&replay.stdout).trim()).unwrap();
+    assert!(replay.status.success(), "{report}");
+    assert_eq!(report["identical"], true, "{report}");
+    assert_eq!(report["recorded_outputs"], report["replayed_outputs"]);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

@@ -53,27 +53,9 @@ pub struct Args {
     /// default: the built-in one).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
-    /// Lander: the head's stereo calibration (OpenCV YAML/XML, `K1 D1 K2 D2 R T`, T in metres).
-    #[arg(long)]
-    pub calib: Option<PathBuf>,
-    /// Lander: on/off image sets to localize the rover in (`{"frames": [{"left_on",
-    /// "left_off", "right_on", "right_off"}]}`), one set per cycle; the node stops after the
-    /// last.
-    #[arg(long, conflicts_with_all = ["left", "right", "board"])]
-    pub sets: Option<PathBuf>,
-    /// Lander: the left camera (a V4L2 device such as /dev/video0).
-    #[arg(long, requires_all = ["right", "board"])]
-    pub left: Option<PathBuf>,
-    /// Lander: the right camera.
-    #[arg(long, requires_all = ["left", "board"])]
-    pub right: Option<PathBuf>,
-    /// Lander: the rover's marker board (a serial device such as /dev/ttyUSB0, 2400 8N1).
-    #[arg(long, requires_all = ["left", "right"])]
-    pub board: Option<PathBuf>,
-    /// Lander: the LED line, `line:LBM,LMF` in metres (default: the sets file's, else the
-    /// Micro-RoSA-2 line 0.10,0.30).
-    #[arg(long)]
-    pub constellation: Option<String>,
+    /// Where the lander's images come from.
+    #[command(flatten)]
+    pub lander: LanderArgs,
     /// Print every message the process's nodes send as one JSON object per line on stdout.
     #[arg(long)]
     pub jsonl: bool,
@@ -99,6 +81,32 @@ pub struct Args {
     pub duration: Option<f64>,
 }
 
+/// The lander's source and calibration (`visnav node lander`, `visnav replay lander.mcap`).
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct LanderArgs {
+    /// Lander: the head's stereo calibration (OpenCV YAML/XML, `K1 D1 K2 D2 R T`, T in metres).
+    #[arg(long)]
+    pub calib: Option<PathBuf>,
+    /// Lander: on/off image sets to localize the rover in (`{"frames": [{"left_on",
+    /// "left_off", "right_on", "right_off"}]}`), one set per cycle; the node stops after the
+    /// last.
+    #[arg(long, conflicts_with_all = ["left", "right", "board"])]
+    pub sets: Option<PathBuf>,
+    /// Lander: the left camera (a V4L2 device such as /dev/video0).
+    #[arg(long, requires_all = ["right", "board"])]
+    pub left: Option<PathBuf>,
+    /// Lander: the right camera.
+    #[arg(long, requires_all = ["left", "board"])]
+    pub right: Option<PathBuf>,
+    /// Lander: the rover's marker board (a serial device such as /dev/ttyUSB0, 2400 8N1).
+    #[arg(long, requires_all = ["left", "right"])]
+    pub board: Option<PathBuf>,
+    /// Lander: the LED line, `line:LBM,LMF` in metres (default: the sets file's, else the
+    /// Micro-RoSA-2 line 0.10,0.30).
+    #[arg(long)]
+    pub constellation: Option<String>,
+}
+
 /// Reads a scenario file, or the default.
 pub fn scenario(path: Option<&std::path::Path>) -> Result<TraverseScenario> {
     match path {
@@ -113,7 +121,7 @@ pub fn scenario(path: Option<&std::path::Path>) -> Result<TraverseScenario> {
 
 /// The lander node of `args`: its source (the simulator, image sets, or the marker board and
 /// two cameras) and its calibration.
-pub fn lander_node(args: &Args, scenario: &TraverseScenario) -> Result<LanderNode> {
+pub fn lander_node(args: &LanderArgs, scenario: &TraverseScenario) -> Result<LanderNode> {
     use visnav_missions::lander::source::SetFiles;
     match (&args.sets, &args.left, &args.right, &args.board) {
         (None, None, None, None) => {
@@ -206,7 +214,7 @@ fn hardware_lander(
 pub fn nodes(args: &Args, scenario: &TraverseScenario) -> Result<Vec<Box<dyn Node>>> {
     Ok(match args.which {
         Which::Ground => vec![Box::new(traverse::ground(&traverse::plan(scenario)?))],
-        Which::Lander => vec![Box::new(lander_node(args, scenario)?)],
+        Which::Lander => vec![Box::new(lander_node(&args.lander, scenario)?)],
         Which::Rover => vec![
             Box::new(traverse::vehicle(scenario)?),
             Box::new(traverse::rover(scenario)?),

@@ -15,6 +15,9 @@ pub struct Args {
     /// The scenario the node ran (JSON; default: the built-in one).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
+    /// The lander's source, as it ran (default: the simulator).
+    #[command(flatten)]
+    pub lander: super::node::LanderArgs,
 }
 
 /// Runs the replay; prints the report as JSON; fails when the outputs differ.
@@ -33,7 +36,7 @@ pub fn run(args: &Args) -> Result<()> {
     let scenario = super::node::scenario(args.scenario.as_deref())?;
     let mut node: Box<dyn Node> = match name.as_str() {
         "ground" => Box::new(traverse::ground(&traverse::plan(&scenario)?)),
-        "lander" => Box::new(traverse::lander(&scenario)?),
+        "lander" => Box::new(super::node::lander_node(&args.lander, &scenario)?),
         "rover" => Box::new(traverse::rover(&scenario)?),
         "vehicle" => Box::new(traverse::vehicle(&scenario)?),
         other => bail!("no node {other:?} (ground, lander, rover, vehicle); say which with --node"),

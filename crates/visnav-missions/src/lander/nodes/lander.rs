@@ -11,7 +11,7 @@ use crate::lander::topics;
 use crate::lander::{LanderLocalizer, SensorNoise, SimulatedLander, calibration_with_error};
 use nalgebra::Vector3;
 use visnav_bus::node::{Input, Node, NodeError, NodeStatus, Output};
-use visnav_bus::{Message, NodeId, PoseFix};
+use visnav_bus::{HealthReason, Message, NodeId, NodeState, PoseFix};
 use visnav_pose::constellation::LineConstellation;
 
 /// The lander's fix period, ns (2 Hz: the supervisor's 0.8 s staleness limit must exceed it).
@@ -139,12 +139,17 @@ impl Node for LanderNode {
 
     fn status(&self) -> NodeStatus {
         let mut detail = format!("{} fixes, {} failed", self.fixes, self.failures);
-        if self.exhausted {
-            detail.push_str("; source exhausted");
-        }
         if !self.last_error.is_empty() {
             detail.push_str("; last: ");
             detail.push_str(&self.last_error);
+        }
+        if self.exhausted {
+            // Image files that ran out: nothing more will come.
+            return NodeStatus {
+                state: NodeState::Stopping,
+                reason: HealthReason::Nominal,
+                detail: format!("source exhausted: {detail}"),
+            };
         }
         NodeStatus::running(detail)
     }
