@@ -211,3 +211,32 @@ impl LanderSim {
         Ok(out)
     }
 }
+
+/// Frame 0 of the default `lander` scenario (seed `seed`): the head's raw stereo pair of the
+/// ground, with the head that took it. Ground control's terrain map, the SGM accuracy test and
+/// its peer benchmark all start from this pair.
+pub fn scenario_ground_pair(seed: u64) -> Result<(StereoHead, Image<u8>, Image<u8>), SimError> {
+    use crate::scenario::{Mission, Scenario, Simulation};
+    let mut scenario = Scenario::default_for("lander")?;
+    scenario.seed = seed;
+    let Mission::Lander(lander) = &scenario.mission else {
+        return Err(SimError::Scenario(
+            "the default lander scenario is not a lander mission".into(),
+        ));
+    };
+    let head = lander.head.build()?;
+    let frame = Simulation::new(&scenario)?
+        .step()?
+        .ok_or_else(|| SimError::Scenario("the lander scenario rendered no frame".into()))?;
+    let mut views = frame.views.into_iter();
+    let mut take = |name: &str| {
+        views
+            .by_ref()
+            .find(|v| v.camera_name == name)
+            .map(|v| v.image)
+            .ok_or_else(|| SimError::Scenario(format!("no {name} camera in the lander scenario")))
+    };
+    let left = take("left")?;
+    let right = take("right")?;
+    Ok((head, left, right))
+}

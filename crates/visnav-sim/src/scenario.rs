@@ -17,10 +17,10 @@
 
 use crate::SimError;
 use crate::patterns;
-use crate::render::{FrameTruth, GroundPlane, Led, RenderConfig, Renderer, Scene, TexturedQuad};
+use crate::render::{FrameTruth, Led, RenderConfig, Renderer, Scene, TexturedQuad};
 use crate::rng::SimRng;
 use crate::sensor::SensorConfig;
-use crate::terrain::{RegolithConfig, regolith};
+use crate::terrain::RegolithConfig;
 use crate::vehicles::chaser::{Chaser, ChaserParams, ChaserState};
 use crate::vehicles::lander::{LedPlate, StereoHeadParams};
 use crate::vehicles::mast::MastParams;
@@ -481,13 +481,7 @@ impl std::fmt::Debug for Simulation {
     }
 }
 
-fn ground_plane(config: &RegolithConfig) -> Result<GroundPlane, SimError> {
-    let (texture, _) = regolith(config)?;
-    Ok(GroundPlane {
-        texture,
-        metres_per_texel: config.metres_per_texel,
-    })
-}
+use crate::lander::ground_plane;
 
 impl Simulation {
     /// Builds the scene, the vehicles and a renderer per camera.

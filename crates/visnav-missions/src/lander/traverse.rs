@@ -113,27 +113,8 @@ pub struct TerrainPlan {
 pub fn stereo_ground_points(seed: u64) -> Result<Vec<Point3<f64>>> {
     use visnav_geom::RectifyOptions;
     use visnav_image::Image;
-    use visnav_sim::scenario::{Mission, Scenario, Simulation};
     use visnav_terrain::{Sgm, SgmConfig, StereoRectifier, points_from_disparity};
-    let mut scenario = Scenario::default_for("lander")?;
-    scenario.seed = seed;
-    let Mission::Lander(lander) = &scenario.mission else {
-        anyhow::bail!("the default lander scenario is not a lander mission");
-    };
-    let head = lander.head.build()?;
-    let mut sim = Simulation::new(&scenario)?;
-    let frame = sim
-        .step()?
-        .context("the lander scenario rendered no frame")?;
-    let view = |name: &str| {
-        frame
-            .views
-            .iter()
-            .find(|v| v.camera_name == name)
-            .map(|v| v.image.clone())
-            .with_context(|| format!("no {name} camera in the lander scenario"))
-    };
-    let (raw_left, raw_right) = (view("left")?, view("right")?);
+    let (head, raw_left, raw_right) = visnav_sim::lander::scenario_ground_pair(seed)?;
     let rectifier = StereoRectifier::new(&head.rig(), &RectifyOptions::default())?;
     let (mut left, mut right) = (Image::default(), Image::default());
     rectifier.rectify(&raw_left, &raw_right, &mut left, &mut right)?;

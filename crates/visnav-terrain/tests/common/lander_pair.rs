@@ -4,7 +4,6 @@
 use nalgebra::{Isometry3, Matrix3, Vector3};
 use visnav_geom::RectifyOptions;
 use visnav_image::Image;
-use visnav_sim::scenario::{Mission, Scenario, Simulation};
 use visnav_terrain::StereoRectifier;
 
 /// A rectified pair with its truth.
@@ -20,25 +19,12 @@ pub struct Pair {
 
 /// Renders frame 0 of the default lander scenario (seed 1), rectifies it and computes the
 /// plane z = 0's disparity for every rectified left pixel.
-#[allow(clippy::unwrap_used, clippy::panic, reason = "test support")]
+#[allow(clippy::unwrap_used, reason = "test support")]
 pub fn lander_pair() -> Pair {
-    let scenario = Scenario::default_for("lander").unwrap();
-    let Mission::Lander(lander) = &scenario.mission else {
-        panic!("not a lander scenario")
-    };
-    let head = lander.head.build().unwrap();
-    let mut sim = Simulation::new(&scenario).unwrap();
-    let frame = sim.step().unwrap().unwrap();
-    let view = |name: &str| {
-        frame
-            .views
-            .iter()
-            .find(|v| v.camera_name == name)
-            .unwrap()
-            .image
-            .clone()
-    };
-    let (raw_left, raw_right) = (view("left"), view("right"));
+    let seed = visnav_sim::scenario::Scenario::default_for("lander")
+        .unwrap()
+        .seed;
+    let (head, raw_left, raw_right) = visnav_sim::lander::scenario_ground_pair(seed).unwrap();
     let rectifier = StereoRectifier::new(&head.rig(), &RectifyOptions::default()).unwrap();
     let (mut left, mut right) = (Image::default(), Image::default());
     rectifier
