@@ -96,12 +96,12 @@ fn rover_stops_within_a_second_of_the_last_fix_and_resumes_after_the_lander_rest
                 if let Ok(m) = sim.measure(&mut localizer, 100 + step) {
                     let fix = m.fix;
                     // The paper's brightness law at the fixed range, for the next cycle.
-                    sim.set_brightness_for_range(Vector3::from(fix.position_m).norm())
+                    sim.set_brightness_for_range(Vector3::from(fix.position_in_left_m).norm())
                         .unwrap();
                     let msg = PoseFix::lander_line_fix(
                         now_ns,
-                        fix.position_m,
-                        fix.heading,
+                        fix.position_in_left_m,
+                        fix.heading_in_left,
                         fix.covariance,
                         fix.residual_m,
                     );

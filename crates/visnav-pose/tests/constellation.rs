@@ -209,18 +209,18 @@ fn repeat_fixes(
     let m = fixes.len() as f64;
     let mean = fixes
         .iter()
-        .fold(Vector3::zeros(), |s, f| s + v3(f.position_m))
+        .fold(Vector3::zeros(), |s, f| s + v3(f.position_in_left_m))
         / m;
     let precision_m = (fixes
         .iter()
-        .map(|f| (v3(f.position_m) - mean).norm_squared())
+        .map(|f| (v3(f.position_in_left_m) - mean).norm_squared())
         .sum::<f64>()
         / m)
         .sqrt();
     let ray = truth.coords.normalize();
     let range_precision_m = (fixes
         .iter()
-        .map(|f| (v3(f.position_m) - mean).dot(&ray).powi(2))
+        .map(|f| (v3(f.position_in_left_m) - mean).dot(&ray).powi(2))
         .sum::<f64>()
         / m)
         .sqrt();
@@ -232,7 +232,7 @@ fn repeat_fixes(
         .sqrt();
     let heading_rms = (fixes
         .iter()
-        .map(|f| v3(f.heading).angle(&truth_heading).powi(2))
+        .map(|f| v3(f.heading_in_left).angle(&truth_heading).powi(2))
         .sum::<f64>()
         / m)
         .sqrt();
@@ -285,15 +285,15 @@ fn noise_free_fixes_are_exact_from_3_to_8_m() {
             let truth_h = (to_left(&head, &leds[2]) - to_left(&head, &leds[0])).normalize();
             // Undistortion converges to 1e-12 normalized units; at 8 m that is ~1e-11 m.
             assert!(
-                (v3(fix.position_m) - truth.coords).norm() < 1e-8,
+                (v3(fix.position_in_left_m) - truth.coords).norm() < 1e-8,
                 "d {d} h {heading}"
             );
-            assert!(v3(fix.heading).angle(&truth_h) < 1e-8);
+            assert!(v3(fix.heading_in_left).angle(&truth_h) < 1e-8);
             assert!(fix.residual_m < 1e-8);
             assert!((fix.segment_lengths_m[0] - 0.10).abs() < 1e-8);
             assert!((fix.segment_lengths_m[1] - 0.30).abs() < 1e-8);
             for (k, led) in leds.iter().enumerate() {
-                assert!((v3(fix.leds_m[k]) - to_left(&head, led).coords).norm() < 1e-8);
+                assert!((v3(fix.leds_in_left_m[k]) - to_left(&head, led).coords).norm() < 1e-8);
             }
         }
     }
@@ -371,7 +371,7 @@ fn eighty_fixes_from_3_to_8_m_never_fail_and_segments_are_accurate() {
         let fix = loc.fix(&l, &r).unwrap();
         seg_err[0] += fix.segment_lengths_m[0] - 0.10;
         seg_err[1] += fix.segment_lengths_m[1] - 0.30;
-        pos_err2 += (v3(fix.position_m) - to_left(&head, &leds[1]).coords).norm_squared();
+        pos_err2 += (v3(fix.position_in_left_m) - to_left(&head, &leds[1]).coords).norm_squared();
     }
     let seg_bias = seg_err.map(|e| e / 80.0);
     eprintln!(
@@ -439,8 +439,11 @@ fn a_glint_does_not_change_the_fix() {
         let r2: Vec<_> = r.iter().chain(&gr).copied().collect();
         let fix = loc.fix(&l2, &r2).unwrap();
         assert!(fix.triples_fitted >= 1);
-        assert_eq!(fix.position_m, clean.position_m, "trial {trial}");
-        assert_eq!(fix.heading, clean.heading);
+        assert_eq!(
+            fix.position_in_left_m, clean.position_in_left_m,
+            "trial {trial}"
+        );
+        assert_eq!(fix.heading_in_left, clean.heading_in_left);
         // Left indices shifted by the glint in front; right ones unchanged.
         for k in 0..3 {
             assert_eq!(fix.centroids[k][0], clean.centroids[k][0] + 1);
@@ -448,7 +451,7 @@ fn a_glint_does_not_change_the_fix() {
         }
         // Only in the left image: same.
         let fix = loc.fix(&l2, &r).unwrap();
-        assert_eq!(fix.position_m, clean.position_m);
+        assert_eq!(fix.position_in_left_m, clean.position_in_left_m);
     }
 }
 
@@ -480,7 +483,7 @@ fn a_left_right_ambiguity_gives_candidates_and_the_fit_picks_right() {
     assert!(fix.triples_fitted >= 1);
     // Right list reversed: LED k is right index 2 - k.
     assert_eq!(fix.centroids, [[0, 2], [1, 1], [2, 0]]);
-    assert!((v3(fix.position_m) - to_left(&head, &leds[1]).coords).norm() < 0.02);
+    assert!((v3(fix.position_in_left_m) - to_left(&head, &leds[1]).coords).norm() < 0.02);
     if let Some(runner_up) = fix.runner_up_residual_m {
         assert!(runner_up > 3.0 * fix.residual_m);
     }
@@ -649,13 +652,13 @@ fn the_line_as_a_rigid_constellation_agrees_with_the_line_fit() {
     .unwrap();
     assert!(!rfix.full_pose);
     let t = v3(rfix.translation_left_from_body_m);
-    assert!((t - v3(fix.position_m)).norm() < 1e-8);
+    assert!((t - v3(fix.position_in_left_m)).norm() < 1e-8);
     let x_axis = rfix.left_from_body().rotation * Vector3::x();
-    assert!(x_axis.angle(&v3(fix.heading)) < 1e-8);
+    assert!(x_axis.angle(&v3(fix.heading_in_left)) < 1e-8);
     // The roll about the line is unobservable: the covariance is zero along it.
     let cov = rfix.covariance_matrix();
     let roll = cov.fixed_view::<3, 3>(0, 0);
-    let along = v3(fix.heading);
+    let along = v3(fix.heading_in_left);
     assert!((along.transpose() * roll * along)[(0, 0)].abs() < 1e-12);
 }
 

@@ -39,7 +39,7 @@ fn main() {
     visnav_image::io::save_u8(dir.join("right.png"), &pair.right.view()).unwrap();
     write_f32(&dir.join("truth.f32"), pair.truth.iter().map(|&d| d as f32));
     let roi = pair.rectifier.rectification().roi1;
-    // The settings ground control uses (crates/visnav/src/missions/traverse.rs).
+    // The settings ground control uses (crates/visnav-missions/src/lander/traverse.rs).
     let config = SgmConfig::sparse_census(16, 208).unwrap();
     let meta = serde_json::json!({
         "width": w, "height": h, "min_disparity": 16, "num_disparities": 208,

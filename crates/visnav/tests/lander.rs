@@ -90,8 +90,11 @@ fn a_glint_that_changes_between_frames_does_not_move_the_fix() {
         loc.last_candidates() > 3,
         "the glint made no extra candidate"
     );
-    assert!((Vector3::from(fix.position_m) - Vector3::from(clean.position_m)).norm() < 1e-9);
-    assert!(error_mm(fix.position_m, &truth[1]) < 10.0);
+    assert!(
+        (Vector3::from(fix.position_in_left_m) - Vector3::from(clean.position_in_left_m)).norm()
+            < 1e-9
+    );
+    assert!(error_mm(fix.position_in_left_m, &truth[1]) < 10.0);
 }
 
 #[test]
@@ -111,7 +114,7 @@ fn merged_leds_give_an_error_not_a_wrong_fix_and_the_sequential_frames_recover()
     let m = sim.measure(&mut loc, 3).unwrap();
     let fix = m.fix;
     assert_eq!(m.mode, FixMode::Sequential);
-    for (k, led) in fix.leds_m.iter().enumerate() {
+    for (k, led) in fix.leds_in_left_m.iter().enumerate() {
         assert!(
             error_mm(*led, &truth[k]) < 15.0,
             "LED {k}: {} mm",

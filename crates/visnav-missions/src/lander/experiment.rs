@@ -196,8 +196,8 @@ pub fn evaluate(
                     localizer_time,
                 }) => {
                     time += localizer_time;
-                    positions.push(Vector3::from(fix.position_m));
-                    headings.push(Vector3::from(fix.heading));
+                    positions.push(Vector3::from(fix.position_in_left_m));
+                    headings.push(Vector3::from(fix.heading_in_left));
                     seg_err[0] += (fix.segment_lengths_m[0] - line.lbm_m()).abs();
                     seg_err[1] += (fix.segment_lengths_m[1] - line.lmf_m()).abs();
                     sequential += usize::from(mode == FixMode::Sequential);

@@ -87,10 +87,10 @@ pub fn track(
         let record = match measured {
             Ok(Measurement { fix, mode, .. }) => {
                 fixes += 1;
-                last_range_m = Some(Vector3::from(fix.position_m).norm());
+                last_range_m = Some(Vector3::from(fix.position_in_left_m).norm());
                 TrackRecord {
                     cycle,
-                    error_m: Some((Vector3::from(fix.position_m) - truth[1].coords).norm()),
+                    error_m: Some((Vector3::from(fix.position_in_left_m) - truth[1].coords).norm()),
                     fix: Some(fix),
                     error: None,
                     mode: Some(mode),

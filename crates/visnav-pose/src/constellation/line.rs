@@ -175,12 +175,17 @@ impl LineFitConfig {
 /// A fix of the line constellation, in the left camera frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LineFix {
-    /// `P`, the middle LED's fitted position, left camera frame, metres.
-    pub position_m: [f64; 3],
-    /// `O`, the unit heading from back to front, left camera frame.
-    pub heading: [f64; 3],
-    /// The triangulated back, middle and front LEDs, left camera frame, metres.
-    pub leds_m: [[f64; 3]; 3],
+    /// `P`, the middle LED's fitted position in the left camera frame, metres (JSON key
+    /// `position_m`, DESIGN.md's contract).
+    #[serde(rename = "position_m")]
+    pub position_in_left_m: [f64; 3],
+    /// `O`, the unit heading from back to front in the left camera frame (JSON `heading`).
+    #[serde(rename = "heading")]
+    pub heading_in_left: [f64; 3],
+    /// The triangulated back, middle and front LEDs in the left camera frame, metres (JSON
+    /// `leds_m`).
+    #[serde(rename = "leds_m")]
+    pub leds_in_left_m: [[f64; 3]; 3],
     /// RMS distance of the LEDs from the fitted line model, metres.
     pub residual_m: f64,
     /// Measured back-middle and middle-front distances, metres.
@@ -201,12 +206,12 @@ pub struct LineFix {
 impl LineFix {
     /// [`Self::position_m`] as an nalgebra point.
     pub fn position(&self) -> Point3<f64> {
-        Point3::from(self.position_m)
+        Point3::from(self.position_in_left_m)
     }
 
     /// [`Self::heading`] as an nalgebra vector.
     pub fn heading_vector(&self) -> Vector3<f64> {
-        Vector3::from(self.heading)
+        Vector3::from(self.heading_in_left)
     }
 
     /// The 3x3 covariance of `position_m`, m^2.
@@ -458,9 +463,9 @@ pub fn fit_line(
     };
     let leds = [b, m, f].map(|c| c.point());
     Ok(LineFix {
-        position_m: sol.position.into(),
-        heading: sol.heading.into(),
-        leds_m: leds.map(|p| p.into()),
+        position_in_left_m: sol.position.into(),
+        heading_in_left: sol.heading.into(),
+        leds_in_left_m: leds.map(|p| p.into()),
         residual_m,
         segment_lengths_m: [(leds[1] - leds[0]).norm(), (leds[2] - leds[1]).norm()],
         covariance: std::array::from_fn(|i| std::array::from_fn(|j| sol.covariance[(i, j)])),

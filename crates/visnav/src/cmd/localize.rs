@@ -51,9 +51,9 @@ fn parse_constellation(s: &str) -> Result<LineConstellation> {
 /// The fix of one set as `visnav localize stereo` prints it.
 pub fn fix_json(fix: &LineFix) -> serde_json::Value {
     json!({
-        "position_m": fix.position_m,
-        "heading": fix.heading,
-        "leds_m": fix.leds_m,
+        "position_m": fix.position_in_left_m,
+        "heading": fix.heading_in_left,
+        "leds_m": fix.leds_in_left_m,
         "residual_m": fix.residual_m,
         "segment_lengths_m": fix.segment_lengths_m,
         "covariance": fix.covariance,

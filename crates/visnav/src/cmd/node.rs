@@ -186,9 +186,9 @@ fn hardware_lander(
     )?;
     let line = super::localize::constellation(constellation, None)?;
     let localizer = visnav_missions::lander::LanderLocalizer::new(&rig, line)?;
-    let cameras = V4l2StereoPair::open(left, right, &camera, StereoPairConfig::default())
+    let cameras = V4l2StereoPair::open(left, right, camera, StereoPairConfig::default())
         .context("opening the cameras")?;
-    let board = MarkerBoard::open(MarkerBoardConfig::new(board))
+    let board = MarkerBoard::open(MarkerBoardConfig::new(board.to_string_lossy()))
         .with_context(|| format!("opening the marker board {}", board.display()))?;
     Ok(LanderNode::new(
         Box::new(BoardAndCameras::new(board, Box::new(cameras))),

@@ -86,7 +86,7 @@ impl LanderNode {
                 let fix = m.fix;
                 if let Err(e) = self
                     .source
-                    .set_brightness_for_range(Vector3::from(fix.position_m).norm())
+                    .set_brightness_for_range(Vector3::from(fix.position_in_left_m).norm())
                 {
                     self.last_error = format!("marker board: {e:#}");
                 }
@@ -94,8 +94,8 @@ impl LanderNode {
                     topics::FIX,
                     Message::PoseFix(PoseFix::lander_line_fix(
                         now_ns,
-                        fix.position_m,
-                        fix.heading,
+                        fix.position_in_left_m,
+                        fix.heading_in_left,
                         fix.covariance,
                         fix.residual_m,
                     )),
