@@ -218,6 +218,8 @@ fn localize_stereo_cli_on_rendered_sets() {
         .arg(&sets_path)
         .args(["--jsonl", "--duration", "30", "--record"])
         .arg(&record)
+        .arg("--record-frames")
+        .arg(dir.join("frames.mcap"))
         // With Zenoh: a port of its own and no peers (no multicast), so nothing else hears it.
         .args(if cfg!(feature = "zenoh") {
             &["--listen", "0"][..]
@@ -265,6 +267,36 @@ fn localize_stereo_cli_on_rendered_sets() {
     assert!(replay.status.success(), "{report}");
     assert_eq!(report["identical"], true, "{report}");
     assert_eq!(report["recorded_outputs"], report["replayed_outputs"]);
+    // The frames its source took, recorded to MCAP, localize again to the same fixes.
+    let again = Command::new(env!("CARGO_BIN_EXE_visnav"))
+        .args(["node", "lander", "--calib"])
+        .arg(dir.join("stereo.yml"))
+        .arg("--frames")
+        .arg(dir.join("frames.mcap"))
+        .args(["--jsonl", "--duration", "30"])
+        .args(if cfg!(feature = "zenoh") {
+            &["--listen", "0"][..]
+        } else {
+            &[][..]
+        })
+        .output()
+        .unwrap();
+    assert!(
+        again.status.success(),
+        "{}",
+        String::from_utf8_lossy(&again.stderr)
+    );
+    let refixed: Vec<serde_json::Value> = String::from_utf8_lossy(&again.stdout)
+        .lines()
+        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap())
+        .filter(|m| m["kind"] == "pose_fix")
+        .map(|m| m["message"]["position_m"].clone())
+        .collect();
+    let refixed: Vec<&serde_json::Value> = refixed.iter().collect();
+    assert_eq!(
+        refixed, expected,
+        "the recorded frames localize differently"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -125,6 +125,11 @@ impl FrameRecorder {
         }
     }
 
+    /// The recorder underneath, for channels of the caller's own beside the cameras'.
+    pub fn recorder_mut(&mut self) -> &mut Recorder {
+        &mut self.recorder
+    }
+
     /// Adds camera `name`'s channel (topic [`camera_topic`]`(name)`).
     ///
     /// # Errors

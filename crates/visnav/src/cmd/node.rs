@@ -6,7 +6,10 @@ use std::path::PathBuf;
 use visnav_bus::node::{Node, Transport};
 use visnav_bus::{Message, NodeId, NodeState};
 use visnav_io::source::{OnOffSetFiles, SetsManifest};
+use visnav_missions::lander::LanderLocalizer;
+use visnav_missions::lander::localizer::rig_from_calibration;
 use visnav_missions::lander::nodes::lander::LanderNode;
+use visnav_missions::lander::source::{FrameRecordingSource, LedStereoSource, RecordedLedFrames};
 use visnav_missions::lander::topics;
 use visnav_missions::lander::traverse::{self, TraverseScenario};
 
@@ -101,6 +104,13 @@ pub struct LanderArgs {
     /// Lander: the rover's marker board (a serial device such as /dev/ttyUSB0, 2400 8N1).
     #[arg(long, requires_all = ["left", "right"])]
     pub board: Option<PathBuf>,
+    /// Lander: replay the camera frames of a recording made with --record-frames (MCAP).
+    #[arg(long, conflicts_with_all = ["sets", "left", "right", "board"])]
+    pub frames: Option<PathBuf>,
+    /// Lander: record every stereo frame its source takes, with the LEDs lit, to this MCAP
+    /// file (replay it with --frames).
+    #[arg(long)]
+    pub record_frames: Option<PathBuf>,
     /// Lander: the LED line, `line:LBM,LMF` in metres (default: the sets file's, else the
     /// Micro-RoSA-2 line 0.10,0.30).
     #[arg(long)]
@@ -122,88 +132,121 @@ pub fn scenario(path: Option<&std::path::Path>) -> Result<TraverseScenario> {
 /// The lander node of `args`: its source (the simulator, image sets, or the marker board and
 /// two cameras) and its calibration.
 pub fn lander_node(args: &LanderArgs, scenario: &TraverseScenario) -> Result<LanderNode> {
+    let (source, localizer) = lander_source(args, scenario)?;
+    let source = match &args.record_frames {
+        Some(path) => Box::new(FrameRecordingSource::new(source, path)?),
+        None => source,
+    };
+    Ok(LanderNode::new(source, localizer))
+}
+
+/// A localizer for the calibration file `calib` (the image size from the file, else
+/// `image_size`) and the LED line of `--constellation`, the sets file or the default.
+fn localizer(
+    calib: &std::path::Path,
+    image_size: Option<(u32, u32)>,
+    constellation: Option<&str>,
+    file: Option<&visnav_io::source::ConstellationSpec>,
+) -> Result<LanderLocalizer> {
+    let stereo = visnav_io::read_stereo(calib)
+        .with_context(|| format!("reading stereo calibration {}", calib.display()))?;
+    let rig = rig_from_calibration(&stereo, image_size)?;
+    LanderLocalizer::new(&rig, super::localize::constellation(constellation, file)?)
+}
+
+/// The lander's source (the simulator, image sets, recorded frames, or the marker board and
+/// two cameras) and its localizer.
+fn lander_source(
+    args: &LanderArgs,
+    scenario: &TraverseScenario,
+) -> Result<(Box<dyn LedStereoSource>, LanderLocalizer)> {
     use visnav_missions::lander::source::SetFiles;
-    match (&args.sets, &args.left, &args.right, &args.board) {
-        (None, None, None, None) => {
+    let calib = || {
+        args.calib
+            .as_deref()
+            .context("a lander on images needs the head's calibration: --calib stereo.yml")
+    };
+    match (
+        &args.sets,
+        &args.frames,
+        &args.left,
+        &args.right,
+        &args.board,
+    ) {
+        (None, None, None, None, None) => {
             if args.calib.is_some() {
-                bail!("--calib is for a lander on images (--sets, or --left --right --board)");
+                bail!(
+                    "--calib is for a lander on images (--sets, --frames, or --left --right \
+                     --board)"
+                );
             }
-            traverse::lander(scenario)
+            let (source, localizer) = LanderNode::simulated_parts(scenario.seed)?;
+            Ok((Box::new(source), localizer))
         }
-        (Some(sets), None, None, None) => {
-            let calib = args
-                .calib
-                .as_deref()
-                .context("--sets needs the head's calibration: --calib stereo.yml")?;
+        (Some(sets), None, None, None, None) => {
             let manifest =
                 SetsManifest::read(sets).with_context(|| format!("reading {}", sets.display()))?;
             let line = super::localize::constellation(
                 args.constellation.as_deref(),
                 manifest.constellation.as_ref(),
             )?;
-            let localizer = super::localize::localizer_for_sets(calib, &manifest, line)?;
-            Ok(LanderNode::new(
+            let localizer = super::localize::localizer_for_sets(calib()?, &manifest, line)?;
+            Ok((
                 Box::new(SetFiles::new(OnOffSetFiles::new(manifest))),
                 localizer,
             ))
         }
-        (None, Some(left), Some(right), Some(board)) => {
-            let calib = args
-                .calib
-                .as_deref()
-                .context("the cameras need the head's calibration: --calib stereo.yml")?;
-            hardware_lander(calib, left, right, board, args.constellation.as_deref())
+        (None, Some(frames), None, None, None) => {
+            let source = RecordedLedFrames::open(frames)?;
+            let localizer = localizer(
+                calib()?,
+                source.image_size(),
+                args.constellation.as_deref(),
+                None,
+            )?;
+            Ok((Box::new(source), localizer))
         }
-        _ => bail!("give --sets, or --left, --right and --board together"),
+        (None, None, Some(left), Some(right), Some(board)) => {
+            let (source, image_size) = hardware_source(left, right, board)?;
+            let localizer = localizer(
+                calib()?,
+                Some(image_size),
+                args.constellation.as_deref(),
+                None,
+            )?;
+            Ok((source, localizer))
+        }
+        _ => bail!("give one of --sets, --frames, or --left, --right and --board together"),
     }
 }
 
+/// The marker board and two V4L2 cameras, and the image size they were opened at.
 #[cfg(feature = "v4l")]
-fn hardware_lander(
-    calib: &std::path::Path,
+fn hardware_source(
     left: &std::path::Path,
     right: &std::path::Path,
     board: &std::path::Path,
-    constellation: Option<&str>,
-) -> Result<LanderNode> {
+) -> Result<(Box<dyn LedStereoSource>, (u32, u32))> {
     use visnav_io::markerboard::{MarkerBoard, MarkerBoardConfig};
     use visnav_io::source::{CameraConfig, StereoPairConfig, V4l2StereoPair};
     use visnav_missions::lander::source::BoardAndCameras;
-    let stereo = visnav_io::read_stereo(calib)
-        .with_context(|| format!("reading stereo calibration {}", calib.display()))?;
-    let camera = CameraConfig {
-        width: stereo
-            .image_size
-            .map_or(CameraConfig::default().width, |s| s.0),
-        height: stereo
-            .image_size
-            .map_or(CameraConfig::default().height, |s| s.1),
-        ..CameraConfig::default()
-    };
-    let rig = visnav_missions::lander::localizer::rig_from_calibration(
-        &stereo,
-        Some((camera.width, camera.height)),
-    )?;
-    let line = super::localize::constellation(constellation, None)?;
-    let localizer = visnav_missions::lander::LanderLocalizer::new(&rig, line)?;
+    let camera = CameraConfig::default();
     let cameras = V4l2StereoPair::open(left, right, camera, StereoPairConfig::default())
         .context("opening the cameras")?;
     let board = MarkerBoard::open(MarkerBoardConfig::new(board.to_string_lossy()))
         .with_context(|| format!("opening the marker board {}", board.display()))?;
-    Ok(LanderNode::new(
+    Ok((
         Box::new(BoardAndCameras::new(board, Box::new(cameras))),
-        localizer,
+        (camera.width, camera.height),
     ))
 }
 
 #[cfg(not(feature = "v4l"))]
-fn hardware_lander(
-    _calib: &std::path::Path,
+fn hardware_source(
     _left: &std::path::Path,
     _right: &std::path::Path,
     _board: &std::path::Path,
-    _constellation: Option<&str>,
-) -> Result<LanderNode> {
+) -> Result<(Box<dyn LedStereoSource>, (u32, u32))> {
     bail!(
         "this visnav was built without V4L2 cameras; rebuild with \
          `cargo build --release -p visnav --features v4l`"

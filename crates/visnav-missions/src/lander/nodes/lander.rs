@@ -56,14 +56,18 @@ impl LanderNode {
     /// The lander on the simulator: the default head (sensor noise on), calibrated with the
     /// error of `calibration_with_error(.., seed)`, its noise seeded with `seed`.
     pub fn simulated(seed: u64) -> anyhow::Result<Self> {
+        let (source, localizer) = Self::simulated_parts(seed)?;
+        Ok(Self::new(Box::new(source), localizer))
+    }
+
+    /// The source and localizer of [`Self::simulated`], to wrap the source (in a recorder,
+    /// say) before making the node.
+    pub fn simulated_parts(seed: u64) -> anyhow::Result<(SimulatedSets, LanderLocalizer)> {
         let mut sim = SimulatedLander::new(SensorNoise::On)?;
         sim.set_brightness_for_range(4.0)?;
         let rig = calibration_with_error(sim.true_rig(), seed)?;
         let localizer = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2())?;
-        Ok(Self::new(
-            Box::new(SimulatedSets::new(sim, seed)),
-            localizer,
-        ))
+        Ok((SimulatedSets::new(sim, seed), localizer))
     }
 
     /// Fixes published so far.

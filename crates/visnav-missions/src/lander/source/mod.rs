@@ -23,10 +23,12 @@ use visnav_pose::constellation::LineFix;
 
 mod board;
 mod files;
+mod recorded;
 mod simulated;
 
 pub use board::{BoardAndCameras, set_brightness_for_range};
 pub use files::SetFiles;
+pub use recorded::{FrameRecordingSource, LIT_TOPIC, RecordedLedFrames};
 pub use simulated::SimulatedSets;
 
 /// One stereo frame: `[left, right]` grey images.
