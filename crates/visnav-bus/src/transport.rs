@@ -422,8 +422,11 @@ impl crate::node::Transport for ZenohTransport {
         }
     }
 
-    fn losses(&self) -> (u64, u64) {
+    fn losses(&self) -> crate::node::TransportLosses {
         let s = self.stats();
-        (s.rejected, s.missed)
+        crate::node::TransportLosses {
+            rejected: s.rejected,
+            missed: s.missed,
+        }
     }
 }

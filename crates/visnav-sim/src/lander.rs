@@ -62,6 +62,16 @@ impl Default for LanderSimConfig {
 }
 
 impl LanderSimConfig {
+    /// The lander of a scenario file's `lander` mission, with its sensor.
+    pub fn from_scenario(lander: &crate::scenario::LanderScenario, sensor: SensorConfig) -> Self {
+        Self {
+            head: lander.head,
+            plate: lander.plate,
+            ground: lander.ground,
+            sensor,
+        }
+    }
+
     /// The default lander with a noise-free sensor.
     pub fn noise_free() -> Self {
         Self {

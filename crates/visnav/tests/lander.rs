@@ -123,6 +123,30 @@ fn merged_leds_give_an_error_not_a_wrong_fix_and_the_sequential_frames_recover()
     }
 }
 
+/// Runs `visnav node lander ARGS --jsonl` (alone: with Zenoh, a port of its own and no peers)
+/// and returns what it printed, one JSON value per line.
+fn lander_node_jsonl(args: &[&std::ffi::OsStr]) -> Vec<serde_json::Value> {
+    let out = Command::new(env!("CARGO_BIN_EXE_visnav"))
+        .args(["node", "lander", "--jsonl", "--duration", "30"])
+        .args(args)
+        .args(if cfg!(feature = "zenoh") {
+            &["--listen", "0"][..]
+        } else {
+            &[][..]
+        })
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
 #[test]
 fn localize_stereo_cli_on_rendered_sets() {
     let dir = std::env::temp_dir().join(format!("visnav-localize-{}", std::process::id()));
@@ -211,32 +235,16 @@ fn localize_stereo_cli_on_rendered_sets() {
     // can solve, equal to `visnav localize stereo`'s to the last bit, and the node stops by
     // itself when the sets run out (the duration is only a bound).
     let record = dir.join("record");
-    let node = Command::new(env!("CARGO_BIN_EXE_visnav"))
-        .args(["node", "lander", "--calib"])
-        .arg(dir.join("stereo.yml"))
-        .arg("--sets")
-        .arg(&sets_path)
-        .args(["--jsonl", "--duration", "30", "--record"])
-        .arg(&record)
-        .arg("--record-frames")
-        .arg(dir.join("frames.mcap"))
-        // With Zenoh: a port of its own and no peers (no multicast), so nothing else hears it.
-        .args(if cfg!(feature = "zenoh") {
-            &["--listen", "0"][..]
-        } else {
-            &[][..]
-        })
-        .output()
-        .unwrap();
-    assert!(
-        node.status.success(),
-        "{}",
-        String::from_utf8_lossy(&node.stderr)
-    );
-    let sent: Vec<serde_json::Value> = String::from_utf8_lossy(&node.stdout)
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let sent = lander_node_jsonl(&[
+        "--calib".as_ref(),
+        dir.join("stereo.yml").as_os_str(),
+        "--sets".as_ref(),
+        sets_path.as_os_str(),
+        "--record".as_ref(),
+        record.as_os_str(),
+        "--record-frames".as_ref(),
+        dir.join("frames.mcap").as_os_str(),
+    ]);
     let fixes: Vec<&serde_json::Value> = sent
         .iter()
         .filter(|m| m["kind"] == "pose_fix")
@@ -268,27 +276,14 @@ fn localize_stereo_cli_on_rendered_sets() {
     assert_eq!(report["identical"], true, "{report}");
     assert_eq!(report["recorded_outputs"], report["replayed_outputs"]);
     // The frames its source took, recorded to MCAP, localize again to the same fixes.
-    let again = Command::new(env!("CARGO_BIN_EXE_visnav"))
-        .args(["node", "lander", "--calib"])
-        .arg(dir.join("stereo.yml"))
-        .arg("--frames")
-        .arg(dir.join("frames.mcap"))
-        .args(["--jsonl", "--duration", "30"])
-        .args(if cfg!(feature = "zenoh") {
-            &["--listen", "0"][..]
-        } else {
-            &[][..]
-        })
-        .output()
-        .unwrap();
-    assert!(
-        again.status.success(),
-        "{}",
-        String::from_utf8_lossy(&again.stderr)
-    );
-    let refixed: Vec<serde_json::Value> = String::from_utf8_lossy(&again.stdout)
-        .lines()
-        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap())
+    let again = lander_node_jsonl(&[
+        "--calib".as_ref(),
+        dir.join("stereo.yml").as_os_str(),
+        "--frames".as_ref(),
+        dir.join("frames.mcap").as_os_str(),
+    ]);
+    let refixed: Vec<serde_json::Value> = again
+        .iter()
         .filter(|m| m["kind"] == "pose_fix")
         .map(|m| m["message"]["position_m"].clone())
         .collect();

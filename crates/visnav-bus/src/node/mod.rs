@@ -54,7 +54,9 @@ pub use bookkeeping::{Bookkeeping, HEALTH_PERIOD_NS, NodeStatus, PacketCounts, w
 pub use record::{
     NodeRecorder, ReplayError, ReplayReport, TICK_TOPIC, recorded_inputs, recorded_outputs, replay,
 };
-pub use runtime::{Runtime, RuntimeError, RuntimeStats, Transport, TransportError, key_matches};
+pub use runtime::{
+    Runtime, RuntimeError, RuntimeStats, Transport, TransportError, TransportLosses, key_matches,
+};
 
 use crate::{Message, NodeId};
 

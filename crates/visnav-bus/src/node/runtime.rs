@@ -25,9 +25,18 @@ pub trait Transport {
     /// first one.
     fn poll(&mut self, timeout: Duration, into: &mut Vec<Input>) -> Result<(), TransportError>;
     /// Packets rejected on decoding and packets known lost (sequence gaps), so far.
-    fn losses(&self) -> (u64, u64) {
-        (0, 0)
+    fn losses(&self) -> TransportLosses {
+        TransportLosses::default()
     }
+}
+
+/// What a transport lost so far.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct TransportLosses {
+    /// Packets rejected on decoding (malformed, corrupt, foreign).
+    pub rejected: u64,
+    /// Packets known lost (its bounded queues overflowed, or sequence gaps).
+    pub missed: u64,
 }
 
 /// What can stop a runtime.
@@ -200,7 +209,8 @@ impl Runtime {
     pub fn stats(&self) -> RuntimeStats {
         let mut s = self.stats;
         if let Some(t) = self.transport.as_ref() {
-            (s.rejected, s.missed) = t.losses();
+            let losses = t.losses();
+            (s.rejected, s.missed) = (losses.rejected, losses.missed);
         }
         s
     }

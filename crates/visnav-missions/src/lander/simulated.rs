@@ -132,6 +132,12 @@ impl SimulatedLander {
         Ok(self.sim.render(levels, seed)?)
     }
 
+    /// [`Self::capture_pair`] with the noise seed of the frame with LEDs `lit` in the
+    /// measurement cycle seeded `cycle_seed` ([`frame_seed`]).
+    pub fn capture_in_cycle(&mut self, lit: [bool; 3], cycle_seed: u64) -> Result<StereoImages> {
+        self.capture_pair(lit, frame_seed(cycle_seed, lit))
+    }
+
     /// Renders an on/off set with the given LEDs lit: `[left_on, left_off, right_on, right_off]`
     /// (the dark frame's noise seeded with `seed ^ 0x0FF`, as in [`Self::measure`]).
     pub fn capture_set(&mut self, lit: [bool; 3], seed: u64) -> Result<[Image<u8>; 4]> {
@@ -187,8 +193,7 @@ impl LedStereoSource for OneCycle<'_> {
     }
 
     fn capture(&mut self, lit: [bool; 3]) -> Result<Option<StereoImages>> {
-        let seed = frame_seed(self.cycle_seed, lit);
-        Ok(Some(self.sim.capture_pair(lit, seed)?))
+        Ok(Some(self.sim.capture_in_cycle(lit, self.cycle_seed)?))
     }
 
     fn lights_leds_singly(&self) -> bool {

@@ -204,12 +204,12 @@ pub struct LineFix {
 }
 
 impl LineFix {
-    /// [`Self::position_m`] as an nalgebra point.
+    /// [`Self::position_in_left_m`] as an nalgebra point.
     pub fn position(&self) -> Point3<f64> {
         Point3::from(self.position_in_left_m)
     }
 
-    /// [`Self::heading`] as an nalgebra vector.
+    /// [`Self::heading_in_left`] as an nalgebra vector.
     pub fn heading_vector(&self) -> Vector3<f64> {
         Vector3::from(self.heading_in_left)
     }

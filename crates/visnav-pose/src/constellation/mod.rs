@@ -45,7 +45,7 @@
 //! let right: Vec<Point2<f64>> =
 //!     leds.iter().map(|p| cam.project(&(right_from_left * p))).collect::<Result<_, _>>()?;
 //! let fix = localizer.fix(&left, &right)?;
-//! assert!((fix.position_m[2] - 5.0).abs() < 1e-9 && (fix.heading[0] - 1.0).abs() < 1e-9);
+//! assert!((fix.position_in_left_m[2] - 5.0).abs() < 1e-9 && (fix.heading_in_left[0] - 1.0).abs() < 1e-9);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 

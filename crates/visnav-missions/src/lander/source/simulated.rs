@@ -1,7 +1,7 @@
 //! The lander's source on the simulator.
 
 use super::{LedStereoSource, StereoImages};
-use crate::lander::simulated::{SimulatedLander, frame_seed};
+use crate::lander::simulated::SimulatedLander;
 use crate::lander::topics;
 use anyhow::Result;
 use visnav_bus::{Message, Orientation};
@@ -50,8 +50,7 @@ impl LedStereoSource for SimulatedSets {
             self.cycle_seed = self.seed.wrapping_mul(1_000_003).wrapping_add(self.cycle);
             self.cycle += 1;
         }
-        let seed = frame_seed(self.cycle_seed, lit);
-        Ok(Some(self.sim.capture_pair(lit, seed)?))
+        Ok(Some(self.sim.capture_in_cycle(lit, self.cycle_seed)?))
     }
 
     fn lights_leds_singly(&self) -> bool {
