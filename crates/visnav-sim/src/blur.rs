@@ -13,7 +13,7 @@ pub fn gaussian_in_place(
     height: usize,
     sigma_px: f64,
 ) -> Result<(), SimError> {
-    let err = |e: visnav_image::ImageError| SimError::Image(e.to_string());
+    let err = SimError::Image;
     scratch.clear();
     scratch.extend_from_slice(radiance);
     let src = ImageView::new(scratch, width as u32, height as u32, 1).map_err(err)?;

@@ -1,7 +1,7 @@
 //! Errors of the simulator.
 
 /// What can go wrong when building or stepping a simulation.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum SimError {
     /// Texel data that does not match the stated size.
@@ -19,7 +19,7 @@ pub enum SimError {
     Camera(#[from] visnav_geom::GeomError),
     /// An image operation failed.
     #[error("image: {0}")]
-    Image(String),
+    Image(#[from] visnav_image::ImageError),
     /// A scenario value out of its allowed range.
     #[error("scenario: {field} = {value} is invalid: {why}")]
     InvalidParameter {
@@ -31,6 +31,29 @@ pub enum SimError {
         why: &'static str,
     },
     /// A scenario file that does not parse.
-    #[error("scenario file: {0}")]
-    Scenario(String),
+    #[error("scenario file, line {line} column {column}: {message}")]
+    ScenarioJson {
+        /// Where, 1-based.
+        line: usize,
+        /// Where, 1-based.
+        column: usize,
+        /// What the JSON parser says.
+        message: String,
+    },
+    /// A mission with no built-in scenario.
+    #[error("no built-in scenario {name:?}; expected one of {expected:?}")]
+    UnknownMission {
+        /// The name asked for.
+        name: String,
+        /// The missions there are.
+        expected: &'static [&'static str],
+    },
+    /// A scenario that gave no frame, or not the cameras asked for.
+    #[error("the {mission} scenario rendered {missing}")]
+    MissingView {
+        /// The mission.
+        mission: &'static str,
+        /// What was missing (`"no frame"`, `"no left camera"`).
+        missing: &'static str,
+    },
 }

@@ -230,23 +230,30 @@ pub fn scenario_ground_pair(seed: u64) -> Result<(StereoHead, Image<u8>, Image<u
     let mut scenario = Scenario::default_for("lander")?;
     scenario.seed = seed;
     let Mission::Lander(lander) = &scenario.mission else {
-        return Err(SimError::Scenario(
-            "the default lander scenario is not a lander mission".into(),
-        ));
+        return Err(SimError::MissingView {
+            mission: "lander",
+            missing: "another mission",
+        });
     };
     let head = lander.head.build()?;
     let frame = Simulation::new(&scenario)?
         .step()?
-        .ok_or_else(|| SimError::Scenario("the lander scenario rendered no frame".into()))?;
+        .ok_or(SimError::MissingView {
+            mission: "lander",
+            missing: "no frame",
+        })?;
     let mut views = frame.views.into_iter();
-    let mut take = |name: &str| {
+    let mut take = |name: &'static str, missing: &'static str| {
         views
             .by_ref()
             .find(|v| v.camera_name == name)
             .map(|v| v.image)
-            .ok_or_else(|| SimError::Scenario(format!("no {name} camera in the lander scenario")))
+            .ok_or(SimError::MissingView {
+                mission: "lander",
+                missing,
+            })
     };
-    let left = take("left")?;
-    let right = take("right")?;
+    let left = take("left", "no left camera")?;
+    let right = take("right", "no right camera")?;
     Ok((head, left, right))
 }

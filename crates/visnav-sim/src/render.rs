@@ -484,7 +484,7 @@ impl Renderer {
         let truth = self.render(scene, world_from_camera, rng, &mut dn);
         let result = truth.and_then(|truth| {
             dst.reshape(self.camera.width, self.camera.height, 1)
-                .map_err(|e| SimError::Image(e.to_string()))?;
+                .map_err(SimError::Image)?;
             for (d, &s) in dst.as_mut_slice().iter_mut().zip(&dn) {
                 *d = convert(s);
             }

@@ -342,9 +342,10 @@ impl Scenario {
             "follow" => Mission::Follow(FollowScenario::default()),
             "approach" => Mission::Approach(ApproachScenario::default()),
             other => {
-                return Err(SimError::Scenario(format!(
-                    "no built-in scenario {other:?}; expected one of {MISSIONS:?}"
-                )));
+                return Err(SimError::UnknownMission {
+                    name: other.to_owned(),
+                    expected: &MISSIONS,
+                });
             }
         };
         Ok(Self {
@@ -362,7 +363,11 @@ impl Scenario {
 
     /// Parses a scenario from JSON text.
     pub fn from_json(text: &str) -> Result<Self, SimError> {
-        let s: Self = serde_json::from_str(text).map_err(|e| SimError::Scenario(e.to_string()))?;
+        let s: Self = serde_json::from_str(text).map_err(|e| SimError::ScenarioJson {
+            line: e.line(),
+            column: e.column(),
+            message: e.to_string(),
+        })?;
         s.validate()?;
         Ok(s)
     }
@@ -667,7 +672,7 @@ impl Simulation {
                 )?;
                 image
                     .reshape(wide.width(), wide.height(), 1)
-                    .map_err(|e| SimError::Image(e.to_string()))?;
+                    .map_err(SimError::Image)?;
                 for (d, &s) in image.as_mut_slice().iter_mut().zip(wide.as_slice()) {
                     *d = (s >> 8) as u8;
                 }
