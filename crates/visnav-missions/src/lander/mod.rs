@@ -12,11 +12,12 @@
 //! fix does not fail, it takes three more frames (2 images in the common case, 5 in the worst;
 //! the Nanokhod design needed 5 for its 4 markers every time).
 //!
-//! Why one-hot and not the weight-2 codes of `BlinkCodeSet::three_leds` (3 frames, no dark
-//! frame, each LED seen twice): with differential detection, a frame pair isolating one LED
+//! Why one-hot and not the weight-2 codes of
+//! `visnav_detect::led::blink::BlinkCodeSet::three_leds` (3 frames, no dark frame, each LED
+//! seen twice): with differential detection, a frame pair isolating one LED
 //! subtracts another LED that is lit in the second frame, and when the two LEDs overlap in the
 //! image (the case this fallback exists for) they cancel. The weight-2 codes and
-//! `visnav_io::markerboard::identify` remain the right tool when the LEDs are apart and no
+//! `visnav_detect::led::blink::identify` remain the right tool when the LEDs are apart and no
 //! dark frame is wanted.
 //!
 //! Evaluation ([`evaluate`]): the paper's experiment, 8 placements of the marker plate from 3 to
