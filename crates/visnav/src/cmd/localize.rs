@@ -76,6 +76,24 @@ pub fn constellation(
     })
 }
 
+/// The localizer for the stereo calibration file `calib` and the LED line `line`.
+/// stereoCalibrate's files often carry no image size: `image_size` is asked for it then (and
+/// only then; it may read an image).
+pub fn localizer_for(
+    calib: &Path,
+    image_size: impl FnOnce() -> Result<Option<(u32, u32)>>,
+    line: LineConstellation,
+) -> Result<LanderLocalizer> {
+    let stereo = visnav_io::read_stereo(calib)
+        .with_context(|| format!("reading stereo calibration {}", calib.display()))?;
+    let size = match stereo.image_size {
+        Some(_) => None,
+        None => image_size()?,
+    };
+    let rig = rig_from_calibration(&stereo, size)?;
+    LanderLocalizer::new(&rig, line)
+}
+
 /// The localizer for a stereo calibration file and a sets manifest (whose first image gives
 /// the image size when the calibration has none).
 pub fn localizer_for_sets(
@@ -83,18 +101,19 @@ pub fn localizer_for_sets(
     manifest: &SetsManifest,
     line: LineConstellation,
 ) -> Result<LanderLocalizer> {
-    let stereo = visnav_io::read_stereo(calib)
-        .with_context(|| format!("reading stereo calibration {}", calib.display()))?;
-    let mut size = None;
-    if stereo.image_size.is_none()
-        && let Some(first) = manifest.frames.first()
-    {
-        let img = visnav_image::load_gray_u8(&first.left_on)
-            .with_context(|| format!("reading {} for the image size", first.left_on.display()))?;
-        size = Some(img.size());
-    }
-    let rig = rig_from_calibration(&stereo, size)?;
-    LanderLocalizer::new(&rig, line)
+    localizer_for(
+        calib,
+        || {
+            let Some(first) = manifest.frames.first() else {
+                return Ok(None);
+            };
+            let img = visnav_image::load_gray_u8(&first.left_on).with_context(|| {
+                format!("reading {} for the image size", first.left_on.display())
+            })?;
+            Ok(Some(img.size()))
+        },
+        line,
+    )
 }
 
 /// Runs `visnav localize`.

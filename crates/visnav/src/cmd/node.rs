@@ -7,7 +7,6 @@ use visnav_bus::node::{Node, Transport};
 use visnav_bus::{Message, NodeId, NodeState};
 use visnav_io::source::{OnOffSetFiles, SetsManifest};
 use visnav_missions::lander::LanderLocalizer;
-use visnav_missions::lander::localizer::rig_from_calibration;
 use visnav_missions::lander::nodes::lander::LanderNode;
 use visnav_missions::lander::source::{FrameRecordingSource, LedStereoSource, RecordedLedFrames};
 use visnav_missions::lander::topics;
@@ -140,20 +139,6 @@ pub fn lander_node(args: &LanderArgs, scenario: &TraverseScenario) -> Result<Lan
     Ok(LanderNode::new(source, localizer))
 }
 
-/// A localizer for the calibration file `calib` (the image size from the file, else
-/// `image_size`) and the LED line of `--constellation`, the sets file or the default.
-fn localizer(
-    calib: &std::path::Path,
-    image_size: Option<(u32, u32)>,
-    constellation: Option<&str>,
-    file: Option<&visnav_io::source::ConstellationSpec>,
-) -> Result<LanderLocalizer> {
-    let stereo = visnav_io::read_stereo(calib)
-        .with_context(|| format!("reading stereo calibration {}", calib.display()))?;
-    let rig = rig_from_calibration(&stereo, image_size)?;
-    LanderLocalizer::new(&rig, super::localize::constellation(constellation, file)?)
-}
-
 /// The lander's source (the simulator, image sets, recorded frames, or the marker board and
 /// two cameras) and its localizer.
 fn lander_source(
@@ -166,6 +151,7 @@ fn lander_source(
             .as_deref()
             .context("a lander on images needs the head's calibration: --calib stereo.yml")
     };
+    let line = || super::localize::constellation(args.constellation.as_deref(), None);
     match (
         &args.sets,
         &args.frames,
@@ -198,22 +184,14 @@ fn lander_source(
         }
         (None, Some(frames), None, None, None) => {
             let source = RecordedLedFrames::open(frames)?;
-            let localizer = localizer(
-                calib()?,
-                source.image_size(),
-                args.constellation.as_deref(),
-                None,
-            )?;
+            let size = source.image_size();
+            let localizer = super::localize::localizer_for(calib()?, || Ok(size), line()?)?;
             Ok((Box::new(source), localizer))
         }
         (None, None, Some(left), Some(right), Some(board)) => {
             let (source, image_size) = hardware_source(left, right, board)?;
-            let localizer = localizer(
-                calib()?,
-                Some(image_size),
-                args.constellation.as_deref(),
-                None,
-            )?;
+            let localizer =
+                super::localize::localizer_for(calib()?, || Ok(Some(image_size)), line()?)?;
             Ok((source, localizer))
         }
         _ => bail!("give one of --sets, --frames, or --left, --right and --board together"),

@@ -25,7 +25,6 @@ pub struct LanderNode {
     localizer: LanderLocalizer,
     fixes: u64,
     failures: u64,
-    exhausted: bool,
     last_error: String,
 }
 
@@ -48,7 +47,6 @@ impl LanderNode {
             localizer,
             fixes: 0,
             failures: 0,
-            exhausted: false,
             last_error: String::new(),
         }
     }
@@ -77,11 +75,11 @@ impl LanderNode {
 
     /// Whether its source has run out (image files).
     pub fn exhausted(&self) -> bool {
-        self.exhausted
+        self.source.exhausted()
     }
 
     fn cycle(&mut self, now_ns: u64, out: &mut Vec<Output>) -> Result<(), NodeError> {
-        if self.exhausted {
+        if self.source.exhausted() {
             return Ok(());
         }
         match source::measure(&mut self.localizer, self.source.as_mut()) {
@@ -106,11 +104,8 @@ impl LanderNode {
                 ));
                 Ok(())
             }
-            Ok(None) => {
-                // Nothing to take yet (the simulated rover), or a file source ran out.
-                self.exhausted = self.source.exhausted();
-                Ok(())
-            }
+            // Nothing to take yet (the simulated rover), or a file source ran out.
+            Ok(None) => Ok(()),
             Err(e) => {
                 self.failures += 1;
                 self.last_error = format!("{e:#}");
@@ -147,7 +142,7 @@ impl Node for LanderNode {
             detail.push_str("; last: ");
             detail.push_str(&self.last_error);
         }
-        if self.exhausted {
+        if self.source.exhausted() {
             // Image files that ran out: nothing more will come.
             return NodeStatus {
                 state: NodeState::Stopping,
