@@ -305,24 +305,30 @@ fn a_glint_in_both_frames_cancels() {
 }
 
 #[test]
-fn merged_pairs_are_rejected_not_reported() {
+fn merged_pairs_are_split_at_their_saddle_or_rejected() {
     // Pairs of LEDs at 3 m (spot sigma 0.76 px), centres `s` px apart along a direction,
     // near enough to merge into one region above the threshold. A bounding box sees a
     // horizontal pair as 1.5 to 2 times wider than tall and a diagonal one as square; the
-    // second moments see both (about sqrt(1 + s^2 / (4 sigma^2)) = 1.6 at s = 2 px).
+    // second moments see both (about sqrt(1 + s^2 / (4 sigma^2)) = 1.6 at s = 2 px). With two
+    // peaks and a saddle the region is split into two blobs from its moments; without, it is
+    // rejected as not round, and either way listed as merged with the pair's mean.
     let mut detector = LedDetector::new(Config::default()).unwrap();
     let z = 3.0;
     let px_to_m = z / 686.0;
-    for (k, (s_px, angle)) in [
+    let mut worst_split = 0.0f64;
+    let mut worst_mean = 0.0f64;
+    let mut split = 0;
+    let cases = [
         (2.0, 0.0),
         (2.5, 0.0),
         (2.0, 0.785),
         (2.5, 2.3),
         (3.0, 1.571),
-    ]
-    .into_iter()
-    .enumerate()
-    {
+        (3.0, 0.4),
+        (3.5, 2.0),
+        (4.0, 0.785),
+    ];
+    for (k, (s_px, angle)) in cases.into_iter().enumerate() {
         let (dx, dy) = (
             s_px * px_to_m * f64::cos(angle),
             s_px * px_to_m * f64::sin(angle),
@@ -337,30 +343,53 @@ fn merged_pairs_are_rejected_not_reported() {
         let found = detector
             .detect_differential(&on.view(), &off.view())
             .unwrap();
-        let lone = camera().project(&Point3::new(-0.2, 0.05, z)).unwrap();
-        assert_eq!(
-            found.blobs.len(),
-            1,
-            "s {s_px} px at {angle}: {:?}",
-            found.blobs
-        );
+        let cam = camera();
+        let lone = cam.project(&Point3::new(-0.2, 0.05, z)).unwrap();
+        let a = cam.project(&Point3::new(0.01, 0.0, z)).unwrap();
+        let b = cam.project(&Point3::new(0.01 + dx, dy, z)).unwrap();
         assert!(errors(found, &[[lone.x, lone.y]])[0].is_some());
-        assert_eq!(found.rejected.len(), 1, "{:?}", found.rejected);
-        let reason = found.rejected[0].reason;
-        eprintln!("pair {s_px} px at {angle:.2} rad: {reason:?}");
-        assert!(
-            matches!(
-                reason,
-                RejectReason::NotRound { .. } | RejectReason::Elongated | RejectReason::TooBig
-            ),
-            "{reason:?}"
-        );
-        let d = found.diagnostics;
-        assert_eq!(
-            d.rejected_not_round + d.rejected_elongated + d.rejected_too_big,
-            1
-        );
+        assert_eq!(found.merged.len(), 1, "s {s_px} px at {angle}: {found:?}");
+        let merged = found.merged[0];
+        let mean = [(a.x + b.x) / 2.0, (a.y + b.y) / 2.0];
+        let e_mean = (merged.centroid_px[0] - mean[0]).hypot(merged.centroid_px[1] - mean[1]);
+        worst_mean = worst_mean.max(e_mean);
+        if merged.split {
+            split += 1;
+            assert_eq!(found.blobs.len(), 3, "{:?}", found.blobs);
+            assert_eq!(found.diagnostics.split_pairs, 1);
+            let e = errors(found, &[[a.x, a.y], [b.x, b.y]]);
+            let e = e.iter().map(|e| e.unwrap()).fold(0.0, f64::max);
+            eprintln!("pair {s_px} px at {angle:.2} rad: split, worst centre {e:.3} px");
+            worst_split = worst_split.max(e);
+            assert!(found.rejected.is_empty(), "{:?}", found.rejected);
+        } else {
+            assert_eq!(
+                found.blobs.len(),
+                1,
+                "s {s_px} px at {angle}: {:?}",
+                found.blobs
+            );
+            assert_eq!(found.rejected.len(), 1, "{:?}", found.rejected);
+            let reason = found.rejected[0].reason;
+            eprintln!("pair {s_px} px at {angle:.2} rad: {reason:?}, mean off {e_mean:.3} px");
+            assert!(
+                matches!(reason, RejectReason::NotRound { .. }),
+                "{reason:?}"
+            );
+            assert_eq!(found.diagnostics.rejected_not_round, 1);
+        }
     }
+    eprintln!(
+        "split {split} of {}; worst split centre {worst_split:.3} px, worst mean {worst_mean:.3} px",
+        cases.len()
+    );
+    // Measured: 6 of 8 split (every pair 2.5 px apart or more), worst split centre 0.131 px
+    // (the two-spot fit; the moment split it starts from was off by up to 0.25 px); the
+    // merged mean within 0.023 px, which is why the lander's fit uses the mean of a merged
+    // region rather than its split centres.
+    assert!(split >= 6, "{split}");
+    assert!(worst_split < 0.15, "{worst_split}");
+    assert!(worst_mean < 0.03, "{worst_mean}");
     // A merged row of six LEDs is too big for a small box limit.
     let row: Vec<Led> = (0..6)
         .map(|k| {
@@ -538,7 +567,8 @@ fn close_leds_are_flagged_not_silently_wrong() {
     // crowd each other. Every LED must then be either reported accurately, reported as
     // `crowded` (a bias of a fraction of a pixel is possible), or inside a rejected region;
     // never reported unflagged with a large error, and never lost without trace.
-    let mut counts = [0usize; 3]; // clean, crowded, in a rejected region
+    let mut counts = [0usize; 4]; // clean, crowded, in a rejected region, split
+    let mut worst_split = 0.0f64;
     for range_m in [3.0, 4.0, 5.0, 6.0, 7.0, 8.0] {
         for heading in [0.0, 0.3, 0.6, 1.0] {
             let mut s = Scenario::default_for("lander").unwrap();
@@ -561,8 +591,18 @@ fn close_leds_are_flagged_not_silently_wrong() {
                         .iter()
                         .map(|t| (b.centroid_px[0] - t[0]).hypot(b.centroid_px[1] - t[1]))
                         .fold(f64::INFINITY, f64::min);
-                    // Measured: clean blobs within 0.1 px, crowded ones within 0.3 px.
-                    let bound = if b.crowded { 0.5 } else { 0.15 };
+                    // Measured: clean blobs within 0.1 px, crowded ones within 0.3 px, the
+                    // halves of a split pair within 0.30 px (small spots at 8 m).
+                    if b.split_from.is_some() {
+                        worst_split = worst_split.max(e);
+                    }
+                    let bound = if b.split_from.is_some() {
+                        0.33
+                    } else if b.crowded {
+                        0.5
+                    } else {
+                        0.15
+                    };
                     assert!(
                         e < bound,
                         "{range_m} m, heading {heading}: error {e} crowded {}",
@@ -576,7 +616,11 @@ fn close_leds_are_flagged_not_silently_wrong() {
                         .iter()
                         .find(|b| near(b.centroid_px[0], b.centroid_px[1]))
                     {
-                        counts[usize::from(b.crowded)] += 1;
+                        counts[if b.split_from.is_some() {
+                            3
+                        } else {
+                            usize::from(b.crowded)
+                        }] += 1;
                         continue;
                     }
                     let in_rejected = found.rejected.iter().any(|r| {
@@ -596,8 +640,8 @@ fn close_leds_are_flagged_not_silently_wrong() {
         }
     }
     eprintln!(
-        "clean {}, crowded {}, rejected {}",
-        counts[0], counts[1], counts[2]
+        "clean {}, crowded {}, rejected {}, split {}; worst split {worst_split:.3} px",
+        counts[0], counts[1], counts[2], counts[3]
     );
     // Most placements see three clean LEDs.
     assert!(counts[0] > 2 * (counts[1] + counts[2]), "{counts:?}");

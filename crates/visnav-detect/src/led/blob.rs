@@ -54,6 +54,40 @@ pub struct LedBlob {
     /// the centroid may be pulled toward it by a fraction of a pixel. Two LEDs closer than
     /// about `2 * centroid_margin_px + 3` pixels trigger it.
     pub crowded: bool,
+    /// Second central moments of the intensity weights over the enlarged box,
+    /// `[xx, yy, xy]`, px^2 (one LED: about the spot's sigma^2 plus a pixel's 1/12 on both
+    /// axes).
+    pub moments_px2: [f64; 3],
+    /// Set when the blob is one of the two spots a partly merged region was split into
+    /// ([`Detections::merged`]): the index of that region there.
+    pub split_from: Option<u32>,
+}
+
+/// A region whose second moments say it holds more than one spot
+/// ([`RejectReason::NotRound`]), as one observation: what the constellation fit of a
+/// merged LED pair needs (the intensity-weighted mean of the spots it holds, their total
+/// signal and the spread).
+///
+/// With two peaks and a saddle between them it was also split into two [`LedBlob`]s
+/// (`split`); otherwise it is also in [`Detections::rejected`] as not round.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MergedBlob {
+    /// Weighted centroid of the whole region over its enlarged box, pixels.
+    pub centroid_px: [f64; 2],
+    /// Sum of the intensity weights, grey levels.
+    pub sum: u64,
+    /// Second central moments `[xx, yy, xy]` of the intensity weights, px^2.
+    pub moments_px2: [f64; 3],
+    /// Elongation of those moments (see [`LedBlob::elongation`]).
+    pub elongation: f64,
+    /// Bounding box of the region.
+    pub bbox: BoundingBox,
+    /// Pixels of the region at or above the threshold.
+    pub pixel_count: u32,
+    /// Largest value in the region, grey levels.
+    pub peak: u8,
+    /// Whether it was split into two blobs (two peaks with a saddle between them).
+    pub split: bool,
 }
 
 /// Why a connected region was not reported as an LED.
@@ -116,6 +150,8 @@ pub struct Diagnostics {
     /// Regions beyond [`Config::max_regions`](super::Config::max_regions), neither
     /// classified nor reported.
     pub regions_dropped: u32,
+    /// Not-round regions split into two blobs (two peaks with a saddle between them).
+    pub split_pairs: u32,
 }
 
 /// The result of one frame: the LEDs, the rejected regions and the diagnostics.
@@ -127,6 +163,9 @@ pub struct Detections {
     pub blobs: Vec<LedBlob>,
     /// Rejected regions, in raster order of their first pixel.
     pub rejected: Vec<RejectedRegion>,
+    /// Not-round regions (merged spots), split or not, in raster order of their first pixel;
+    /// [`LedBlob::split_from`] indexes this list.
+    pub merged: Vec<MergedBlob>,
     /// How the frame was decided.
     pub diagnostics: Diagnostics,
 }

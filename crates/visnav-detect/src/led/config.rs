@@ -57,6 +57,12 @@ pub struct Config {
     /// measure 1.39 (`tests/led_sim.rs`). Spots closer than about 2 px cannot be told from
     /// one larger spot and are reported as one LED at their midpoint.
     pub max_moment_elongation: f64,
+    /// A not-round region with two peaks is split into two blobs when the lowest value on the
+    /// segment between the peaks lies at least this fraction of the lower peak below it (and
+    /// at least 4 grey levels, above the noise of a difference). Default 0.08: two spots of
+    /// equal flux show a saddle from a separation of about 2.2 sigma on. 1 or more never
+    /// splits (every not-round region is rejected, as before splitting existed).
+    pub split_min_dip: f64,
     /// Margin added on every side of the region's bounding box before the centroid is taken,
     /// so the spot's tails below the threshold count too (pixels). Default 2.
     pub centroid_margin_px: u32,
@@ -90,6 +96,7 @@ impl Default for Config {
             max_box_side_px: 24,
             max_elongation: 3.0,
             max_moment_elongation: 1.3,
+            split_min_dip: 0.08,
             centroid_margin_px: 2,
             max_regions: 64,
             weighting: Weighting::Intensity,
@@ -170,6 +177,13 @@ impl Config {
                 "max_moment_elongation",
                 self.max_moment_elongation,
                 "must be finite and >= 1",
+            ));
+        }
+        if !(self.split_min_dip.is_finite() && self.split_min_dip > 0.0) {
+            return Err(invalid(
+                "split_min_dip",
+                self.split_min_dip,
+                "must be finite and > 0 (1 or more disables splitting)",
             ));
         }
         if self.centroid_margin_px > 64 {

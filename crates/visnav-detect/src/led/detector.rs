@@ -24,7 +24,9 @@
 //! from the histogram so that only the marker's expected pixel count lies above it, connected
 //! regions with shape tests, intensity-weighted centroids), made sparse.
 
-use super::blob::{BoundingBox, Detections, Diagnostics, LedBlob, RejectReason, RejectedRegion};
+use super::blob::{
+    BoundingBox, Detections, Diagnostics, LedBlob, MergedBlob, RejectReason, RejectedRegion,
+};
 use super::config::{Config, Weighting};
 use super::error::LedError;
 use visnav_image::ImageView;
@@ -308,6 +310,7 @@ impl LedDetector {
             out: Detections {
                 blobs: Vec::with_capacity(cap),
                 rejected: Vec::with_capacity(cap),
+                merged: Vec::with_capacity(cap),
                 diagnostics: Diagnostics::default(),
             },
             size: (0, 0),
@@ -397,6 +400,7 @@ impl LedDetector {
         self.regions.clear();
         self.out.blobs.clear();
         self.out.rejected.clear();
+        self.out.merged.clear();
         self.out.diagnostics = Diagnostics::default();
     }
 
@@ -561,11 +565,16 @@ impl LedDetector {
     fn classify<S: Source>(&mut self, source: &S, width: usize, height: usize, threshold: u8) {
         let c = self.config;
         let margin = c.centroid_margin_px as usize;
-        let offset = source.weight_offset();
         let base = self.base;
         for (index, region) in self.regions.iter().enumerate() {
             let own = base + index as u32;
             let bbox = region.bbox();
+            let rejected = |reason| RejectedRegion {
+                bbox,
+                pixel_count: region.count,
+                peak: region.peak,
+                reason,
+            };
             let reason = if region.count < c.min_pixels
                 || (bbox.width < c.min_box_side_px && bbox.height < c.min_box_side_px)
             {
@@ -585,93 +594,79 @@ impl LedDetector {
                     RejectReason::Elongated => d.rejected_elongated += 1,
                     RejectReason::NotRound { .. } => d.rejected_not_round += 1,
                 }
-                self.out.rejected.push(RejectedRegion {
-                    bbox,
-                    pixel_count: region.count,
-                    peak: region.peak,
-                    reason,
-                });
+                self.out.rejected.push(rejected(reason));
                 continue;
             }
             // Enlarged box, clipped to the image.
-            let x0 = (region.x0 as usize).saturating_sub(margin);
-            let y0 = (region.y0 as usize).saturating_sub(margin);
-            let x1 = (region.x1 as usize + margin).min(width - 1);
-            let y1 = (region.y1 as usize + margin).min(height - 1);
-            // Integer moments about the box corner: exact, independent of the summation order,
-            // and small enough for u64 (box sides <= 4096 + 2 * 64 px, weights <= 255). The
-            // shape (second moments) always uses the intensity weights, which see the spot's
-            // round blur; binary weights only change the centroid.
-            let (mut s, mut sx, mut sy) = (0u64, 0u64, 0u64);
-            let (mut sxx, mut syy, mut sxy) = (0u64, 0u64, 0u64);
-            let (mut nb, mut bx, mut by) = (0u64, 0u64, 0u64);
-            let mut crowded = false;
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    // Pixels of another region inside the margin are not this blob's.
-                    if self
-                        .labels
-                        .get(y * width + x)
-                        .is_some_and(|&l| l >= base && l != own)
-                    {
-                        crowded = true;
-                        continue;
-                    }
-                    let v = source.value(x, y);
-                    let w = u64::from(v.saturating_sub(offset));
-                    let b = u64::from(v >= threshold);
-                    let (dx, dy) = ((x - x0) as u64, (y - y0) as u64);
-                    s += w;
-                    sx += w * dx;
-                    sy += w * dy;
-                    sxx += w * dx * dx;
-                    syy += w * dy * dy;
-                    sxy += w * dx * dy;
-                    nb += b;
-                    bx += b * dx;
-                    by += b * dy;
-                }
-            }
-            let elongation = if s == 0 {
-                1.0
-            } else {
-                let sf = s as f64;
-                let (mx, my) = (sx as f64 / sf, sy as f64 / sf);
-                let cxx = sxx as f64 / sf - mx * mx;
-                let cyy = syy as f64 / sf - my * my;
-                let cxy = sxy as f64 / sf - mx * my;
-                moment_elongation(cxx, cyy, cxy)
+            let window = Window {
+                x0: (region.x0 as usize).saturating_sub(margin),
+                y0: (region.y0 as usize).saturating_sub(margin),
+                x1: (region.x1 as usize + margin).min(width - 1),
+                y1: (region.y1 as usize + margin).min(height - 1),
             };
-            let (sum, mx, my) = match c.weighting {
-                Weighting::Binary => (nb, bx, by),
-                _ => (s, sx, sy),
-            };
-            let (mx, my) = if sum == 0 {
-                // Only possible when the weight offset is above every pixel of the region;
-                // fall back to the box centre rather than divide by zero.
-                (0.5 * (x1 - x0) as f64, 0.5 * (y1 - y0) as f64)
-            } else {
-                (mx as f64 / sum as f64, my as f64 / sum as f64)
-            };
-            let centroid_px = [x0 as f64 + mx, y0 as f64 + my];
+            let m = moments(source, &self.labels, width, base, own, &window, threshold);
+            let elongation = m.elongation();
+            let moments_px2 = m.central_px2();
+            let centroid_px = m.centroid_px(&window, c.weighting);
             if elongation > c.max_moment_elongation {
-                self.out.diagnostics.rejected_not_round += 1;
-                self.out.rejected.push(RejectedRegion {
+                let split = if c.weighting == Weighting::Intensity {
+                    split_two_peaks(
+                        source,
+                        &self.labels,
+                        width,
+                        base,
+                        own,
+                        &window,
+                        &m,
+                        c.split_min_dip,
+                    )
+                } else {
+                    None
+                };
+                let merged_index = self.out.merged.len() as u32;
+                self.out.merged.push(MergedBlob {
+                    centroid_px: m.centroid_px(&window, Weighting::Intensity),
+                    sum: m.s,
+                    moments_px2,
+                    elongation,
                     bbox,
                     pixel_count: region.count,
                     peak: region.peak,
-                    reason: RejectReason::NotRound { elongation },
+                    split: split.is_some(),
                 });
+                let Some(spots) = split else {
+                    self.out.diagnostics.rejected_not_round += 1;
+                    self.out
+                        .rejected
+                        .push(rejected(RejectReason::NotRound { elongation }));
+                    continue;
+                };
+                self.out.diagnostics.split_pairs += 1;
+                for spot in spots {
+                    self.out.blobs.push(LedBlob {
+                        centroid_px: spot.centroid_px,
+                        elongation,
+                        peak: spot.peak,
+                        sum: (m.s as f64 * spot.weight).round() as u64,
+                        pixel_count: region.count,
+                        bbox,
+                        crowded: m.crowded,
+                        moments_px2: [spot.sigma2_px2, spot.sigma2_px2, 0.0],
+                        split_from: Some(merged_index),
+                    });
+                }
                 continue;
             }
             self.out.blobs.push(LedBlob {
                 centroid_px,
                 elongation,
                 peak: region.peak,
-                sum,
+                sum: m.weight_sum(c.weighting),
                 pixel_count: region.count,
                 bbox,
-                crowded,
+                crowded: m.crowded,
+                moments_px2,
+                split_from: None,
             });
         }
         self.out.blobs.sort_unstable_by(|a, b| {
@@ -679,6 +674,398 @@ impl LedDetector {
                 .cmp(&a.sum)
                 .then(a.bbox.y.cmp(&b.bbox.y))
                 .then(a.bbox.x.cmp(&b.bbox.x))
+                .then(a.centroid_px[0].total_cmp(&b.centroid_px[0]))
         });
     }
+}
+
+/// A region's box enlarged by the centroid margin, clipped to the image (inclusive).
+#[derive(Debug, Clone, Copy)]
+struct Window {
+    x0: usize,
+    y0: usize,
+    x1: usize,
+    y1: usize,
+}
+
+/// Integer moments of a window about its corner: exact, independent of the summation order,
+/// and small enough for u64 (box sides <= 4096 + 2 * 64 px, weights <= 255).
+#[derive(Debug, Clone, Copy, Default)]
+struct Moments {
+    /// Intensity weights: sum, first and second moments.
+    s: u64,
+    sx: u64,
+    sy: u64,
+    sxx: u64,
+    syy: u64,
+    sxy: u64,
+    /// Binary weights (at or above the threshold): count and first moments.
+    nb: u64,
+    bx: u64,
+    by: u64,
+    /// Another region's pixels lay in the window.
+    crowded: bool,
+}
+
+impl Moments {
+    /// Central second moments `[xx, yy, xy]` of the intensity weights, px^2 (0 without weight).
+    fn central_px2(&self) -> [f64; 3] {
+        if self.s == 0 {
+            return [0.0; 3];
+        }
+        let sf = self.s as f64;
+        let (mx, my) = (self.sx as f64 / sf, self.sy as f64 / sf);
+        [
+            self.sxx as f64 / sf - mx * mx,
+            self.syy as f64 / sf - my * my,
+            self.sxy as f64 / sf - mx * my,
+        ]
+    }
+
+    /// The shape always uses the intensity weights, which see the spot's round blur; binary
+    /// weights only change the centroid.
+    fn elongation(&self) -> f64 {
+        if self.s == 0 {
+            return 1.0;
+        }
+        let [cxx, cyy, cxy] = self.central_px2();
+        moment_elongation(cxx, cyy, cxy)
+    }
+
+    fn weight_sum(&self, weighting: Weighting) -> u64 {
+        match weighting {
+            Weighting::Binary => self.nb,
+            _ => self.s,
+        }
+    }
+
+    fn centroid_px(&self, window: &Window, weighting: Weighting) -> [f64; 2] {
+        let (sum, mx, my) = match weighting {
+            Weighting::Binary => (self.nb, self.bx, self.by),
+            _ => (self.s, self.sx, self.sy),
+        };
+        let (mx, my) = if sum == 0 {
+            // Only possible when the weight offset is above every pixel of the region;
+            // fall back to the box centre rather than divide by zero.
+            (
+                0.5 * (window.x1 - window.x0) as f64,
+                0.5 * (window.y1 - window.y0) as f64,
+            )
+        } else {
+            (mx as f64 / sum as f64, my as f64 / sum as f64)
+        };
+        [window.x0 as f64 + mx, window.y0 as f64 + my]
+    }
+}
+
+/// The moments of region `own`'s window; pixels of another region of this frame (label at or
+/// above `base`, not `own`) are left out.
+fn moments<S: Source>(
+    source: &S,
+    labels: &[u32],
+    width: usize,
+    base: u32,
+    own: u32,
+    window: &Window,
+    threshold: u8,
+) -> Moments {
+    let offset = source.weight_offset();
+    let mut m = Moments::default();
+    for y in window.y0..=window.y1 {
+        for x in window.x0..=window.x1 {
+            if labels
+                .get(y * width + x)
+                .is_some_and(|&l| l >= base && l != own)
+            {
+                m.crowded = true;
+                continue;
+            }
+            let v = source.value(x, y);
+            let w = u64::from(v.saturating_sub(offset));
+            let b = u64::from(v >= threshold);
+            let (dx, dy) = ((x - window.x0) as u64, (y - window.y0) as u64);
+            m.s += w;
+            m.sx += w * dx;
+            m.sy += w * dy;
+            m.sxx += w * dx * dx;
+            m.syy += w * dy * dy;
+            m.sxy += w * dx * dy;
+            m.nb += b;
+            m.bx += b * dx;
+            m.by += b * dy;
+        }
+    }
+    m
+}
+
+/// One of the two spots of a split region.
+#[derive(Debug, Clone, Copy)]
+struct Spot {
+    centroid_px: [f64; 2],
+    /// Its share of the region's intensity weights.
+    weight: f64,
+    /// Its peak value.
+    peak: u8,
+    /// The spot's own variance per axis (the region's smaller principal moment), px^2.
+    sigma2_px2: f64,
+}
+
+/// Splits a not-round region into two spots when it has two peaks with a saddle between
+/// them at least `min_dip` of the lower peak (and 4 grey levels) below it.
+///
+/// The positions come from the moments, not from cutting the pixels: for two spots of the
+/// same round shape (variance `s2` per axis) with shares `w1 + w2 = 1` and centres `d`
+/// apart along `e`, the mixture's covariance is `s2 I + w1 w2 d^2 e e^T`. So `e` is the
+/// principal axis, `s2` the smaller principal moment, `d = sqrt((l_max - l_min) / (w1 w2))`,
+/// and the centres are `m + w2 d e` and `m - w1 d e` about the region's centroid `m`: exact
+/// for overlapping Gaussian spots, where a cut between the peaks would pull both centres
+/// toward each other by the other spot's tail. The shares are the weights on either side of
+/// the line through the saddle, across `e`.
+fn split_two_peaks<S: Source>(
+    source: &S,
+    labels: &[u32],
+    width: usize,
+    base: u32,
+    own: u32,
+    window: &Window,
+    m: &Moments,
+    min_dip: f64,
+) -> Option<[Spot; 2]> {
+    if min_dip >= 1.0 || m.s == 0 {
+        return None;
+    }
+    let is_own = |x: usize, y: usize| labels.get(y * width + x) == Some(&own);
+    // The two highest local maxima of the region (plateaus counted once: a pixel must exceed
+    // its neighbours before it in raster order and equal or exceed those after).
+    let mut peaks: [Option<(u8, usize, usize)>; 2] = [None, None];
+    for y in window.y0..=window.y1 {
+        for x in window.x0..=window.x1 {
+            if !is_own(x, y) {
+                continue;
+            }
+            let v = source.value(x, y);
+            let mut is_max = true;
+            for (dx, dy) in [
+                (-1i64, -1i64),
+                (0, -1),
+                (1, -1),
+                (-1, 0),
+                (1, 0),
+                (-1, 1),
+                (0, 1),
+                (1, 1),
+            ] {
+                let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                if nx < 0 || ny < 0 {
+                    continue;
+                }
+                let n = source.value(nx as usize, ny as usize);
+                let before = dy < 0 || (dy == 0 && dx < 0);
+                if n > v || (before && n == v) {
+                    is_max = false;
+                    break;
+                }
+            }
+            if !is_max {
+                continue;
+            }
+            let cand = (v, x, y);
+            match peaks {
+                [None, _] => peaks[0] = Some(cand),
+                [Some(a), None] => {
+                    peaks = if v > a.0 {
+                        [Some(cand), Some(a)]
+                    } else {
+                        [Some(a), Some(cand)]
+                    }
+                }
+                [Some(a), Some(b)] => {
+                    if v > a.0 {
+                        peaks = [Some(cand), Some(a)];
+                    } else if v > b.0 {
+                        peaks[1] = Some(cand);
+                    }
+                }
+            }
+        }
+    }
+    let [Some(p1), Some(p2)] = peaks else {
+        return None;
+    };
+    let (dxp, dyp) = (p1.1 as f64 - p2.1 as f64, p1.2 as f64 - p2.2 as f64);
+    let gap = dxp.hypot(dyp);
+    if gap < 1.9 {
+        return None; // neighbouring pixels: one spot's plateau, not two spots
+    }
+    // The saddle: the lowest value on the segment between the peaks.
+    let steps = (2.0 * gap).ceil() as usize;
+    let mut saddle = (u8::MAX, p1.1 as f64, p1.2 as f64);
+    for k in 1..steps {
+        let t = k as f64 / steps as f64;
+        let (x, y) = (p2.1 as f64 + t * dxp, p2.2 as f64 + t * dyp);
+        let v = source.value(x.round() as usize, y.round() as usize);
+        if v < saddle.0 {
+            saddle = (v, x, y);
+        }
+    }
+    let low = f64::from(p1.0.min(p2.0));
+    let dip = low - f64::from(saddle.0);
+    if dip < 4.0 || dip < min_dip * low {
+        return None;
+    }
+    // Principal axis of the moments, oriented from peak 2 to peak 1.
+    let [cxx, cyy, cxy] = m.central_px2();
+    let half_trace = 0.5 * (cxx + cyy);
+    let r = (0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy).sqrt();
+    let (l_max, l_min) = (half_trace + r, (half_trace - r).max(0.0));
+    let angle = 0.5 * (2.0 * cxy).atan2(cxx - cyy);
+    let (mut ex, mut ey) = (angle.cos(), angle.sin());
+    if ex * dxp + ey * dyp < 0.0 {
+        (ex, ey) = (-ex, -ey);
+    }
+    // Shares: the weights on peak 1's side of the line through the saddle across e.
+    let offset = source.weight_offset();
+    let (mut w1, mut total) = (0.0f64, 0.0f64);
+    for y in window.y0..=window.y1 {
+        for x in window.x0..=window.x1 {
+            if labels
+                .get(y * width + x)
+                .is_some_and(|&l| l >= base && l != own)
+            {
+                continue; // another region's pixels, as in `moments`
+            }
+            let w = f64::from(source.value(x, y).saturating_sub(offset));
+            total += w;
+            if (x as f64 - saddle.1) * ex + (y as f64 - saddle.2) * ey > 0.0 {
+                w1 += w;
+            }
+        }
+    }
+    if total <= 0.0 {
+        return None;
+    }
+    let w1 = (w1 / total).clamp(0.05, 0.95);
+    let w2 = 1.0 - w1;
+    let d = ((l_max - l_min).max(0.0) / (w1 * w2)).sqrt();
+    // A separation far from the peaks' own gap is not two round spots.
+    if !(d > 0.5 * gap && d < 2.0 * gap + 1.0) {
+        return None;
+    }
+    let c = m.centroid_px(window, Weighting::Intensity);
+    let start = [
+        [c[0] + w2 * d * ex, c[1] + w2 * d * ey],
+        [c[0] - w1 * d * ex, c[1] - w1 * d * ey],
+    ];
+    let sigma2 = (l_min - 1.0 / 12.0).max(0.09);
+    let fit = fit_two_spots(
+        source,
+        labels,
+        width,
+        base,
+        own,
+        window,
+        start,
+        [w1, w2],
+        sigma2,
+    )?;
+    let spot = |k: usize, peak: u8| Spot {
+        centroid_px: fit.centres[k],
+        weight: fit.shares[k],
+        peak,
+        sigma2_px2: l_min,
+    };
+    Some([spot(0, p1.0), spot(1, p2.0)])
+}
+
+/// Two round Gaussian spots fitted to a window's values.
+#[derive(Debug, Clone, Copy)]
+struct TwoSpots {
+    centres: [[f64; 2]; 2],
+    shares: [f64; 2],
+}
+
+/// Gauss-Newton fit of two round Gaussian spots of variance `sigma2` (px^2, the split
+/// region's spot size) plus a constant level to the window's values (other regions' pixels
+/// left out), from the moment split `start`: the moments of overlapping spots are bent by
+/// the weight offset and the window's edge by up to half a pixel, the fitted model is not.
+/// `None` when the fit does not converge to two spots inside the window.
+fn fit_two_spots<S: Source>(
+    source: &S,
+    labels: &[u32],
+    width: usize,
+    base: u32,
+    own: u32,
+    window: &Window,
+    start: [[f64; 2]; 2],
+    shares: [f64; 2],
+    sigma2: f64,
+) -> Option<TwoSpots> {
+    use nalgebra::{SMatrix, SVector};
+    let mut pixels = Vec::with_capacity((window.x1 - window.x0 + 1) * (window.y1 - window.y0 + 1));
+    for y in window.y0..=window.y1 {
+        for x in window.x0..=window.x1 {
+            if labels
+                .get(y * width + x)
+                .is_some_and(|&l| l >= base && l != own)
+            {
+                continue;
+            }
+            pixels.push((x as f64, y as f64, f64::from(source.value(x, y))));
+        }
+    }
+    let peak = pixels.iter().map(|p| p.2).fold(0.0, f64::max);
+    // Parameters: amplitude, x, y of each spot, then the level.
+    let mut p = SVector::<f64, 7>::from_column_slice(&[
+        peak * shares[0] * 1.5,
+        start[0][0],
+        start[0][1],
+        peak * shares[1] * 1.5,
+        start[1][0],
+        start[1][1],
+        0.0,
+    ]);
+    let inv = 1.0 / (2.0 * sigma2);
+    for _ in 0..12 {
+        let mut jtj = SMatrix::<f64, 7, 7>::zeros();
+        let mut jtr = SVector::<f64, 7>::zeros();
+        for &(x, y, v) in &pixels {
+            let mut j = SVector::<f64, 7>::zeros();
+            let mut model = p[6];
+            for k in 0..2 {
+                let (a, cx, cy) = (p[3 * k], p[3 * k + 1], p[3 * k + 2]);
+                let (dx, dy) = (x - cx, y - cy);
+                let g = (-(dx * dx + dy * dy) * inv).exp();
+                model += a * g;
+                j[3 * k] = g;
+                j[3 * k + 1] = a * g * dx * 2.0 * inv;
+                j[3 * k + 2] = a * g * dy * 2.0 * inv;
+            }
+            j[6] = 1.0;
+            let r = v - model;
+            jtj += j * j.transpose();
+            jtr += j * r;
+        }
+        let step = jtj.cholesky()?.solve(&jtr);
+        p += step;
+        if !p.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        if step.fixed_rows::<2>(1).norm() < 1e-4 && step.fixed_rows::<2>(4).norm() < 1e-4 {
+            break;
+        }
+    }
+    let inside = |x: f64, y: f64| {
+        x >= window.x0 as f64
+            && x <= window.x1 as f64
+            && y >= window.y0 as f64
+            && y <= window.y1 as f64
+    };
+    let (a1, a2) = (p[0], p[3]);
+    if !(a1 > 0.0 && a2 > 0.0 && inside(p[1], p[2]) && inside(p[4], p[5])) {
+        return None;
+    }
+    Some(TwoSpots {
+        centres: [[p[1], p[2]], [p[4], p[5]]],
+        shares: [a1 / (a1 + a2), a2 / (a1 + a2)],
+    })
 }

@@ -61,7 +61,9 @@ mod config;
 pub mod detector;
 mod error;
 
-pub use blob::{BoundingBox, Detections, Diagnostics, LedBlob, RejectReason, RejectedRegion};
+pub use blob::{
+    BoundingBox, Detections, Diagnostics, LedBlob, MergedBlob, RejectReason, RejectedRegion,
+};
 pub use config::{Config, Weighting};
 pub use detector::LedDetector;
 pub use error::LedError;
