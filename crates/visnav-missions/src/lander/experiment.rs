@@ -81,6 +81,8 @@ pub struct PlacementResult {
     pub fixes: usize,
     /// Cycles without a fix.
     pub failed: usize,
+    /// Fixes from the model fit of a single set in which LEDs merged in an image.
+    pub merged: usize,
     /// Fixes that needed the sequential frames.
     pub sequential: usize,
     /// Precision (paper eq. 6.3): RMS distance of the fixed positions from their mean, mm.
@@ -88,8 +90,12 @@ pub struct PlacementResult {
     /// Heading precision (eq. 6.4): RMS angle of the headings from their mean, degrees.
     pub heading_precision_deg: f64,
     /// Segment-length inaccuracy (eqs. 6.1/6.2): mean |measured - true| of back-middle and
-    /// middle-front, mm.
+    /// middle-front over the fixes that triangulated every LED on its own (pair and
+    /// sequential fixes), mm; NaN when none did.
     pub segment_error_mm: [f64; 2],
+    /// The same over the merged-LED fits that measured the spacing (a seven-parameter fit
+    /// of the blobs, where a merged blob gives only its LEDs' mean), mm; NaN when none.
+    pub merged_segment_error_mm: [f64; 2],
     /// True position error of the mean fix, mm (the simulator knows the truth; the paper
     /// could not measure this).
     pub accuracy_mm: f64,
@@ -108,13 +114,25 @@ pub struct Evaluation {
     pub failed_fixes: usize,
     /// Precision at the 7.5 m placement, mm.
     pub precision_mm_at_7_5m: f64,
-    /// Largest per-placement segment-length inaccuracy, mm.
+    /// Largest per-placement segment-length inaccuracy over the fixes that triangulated every
+    /// LED on its own, mm.
     pub segment_inaccuracy_mm: f64,
     /// Largest per-placement true position error, mm.
     pub max_accuracy_mm: f64,
     /// Fixes per second of the localizer (detection and fit, both cameras, one core;
     /// rendering excluded), over all fixes.
     pub fixes_per_s: f64,
+}
+
+/// Mean of summed errors in millimetres; NaN without samples.
+fn mean_mm(sum_m: [f64; 2], n: usize) -> [f64; 2] {
+    sum_m.map(|s| {
+        if n > 0 {
+            s / n as f64 * 1000.0
+        } else {
+            f64::NAN
+        }
+    })
 }
 
 fn mean3(v: &[Vector3<f64>]) -> Vector3<f64> {
@@ -185,8 +203,9 @@ pub fn evaluate(
         let true_heading = (truth[2] - truth[0]).normalize();
         // Open-loop brightness from the paper's law; the first fix's range is used after.
         sim.set_brightness_for_range(placement.range_m)?;
-        let (mut positions, mut headings, mut seg_err) = (Vec::new(), Vec::new(), [0.0f64; 2]);
-        let (mut failed, mut sequential) = (0, 0);
+        let (mut positions, mut headings) = (Vec::new(), Vec::new());
+        let (mut seg_err, mut seg_n) = ([[0.0f64; 2]; 2], [0usize; 2]);
+        let (mut failed, mut merged, mut sequential) = (0, 0, 0);
         for cycle in 0..cycles {
             let cycle_seed = seed.wrapping_mul(1_000_003) ^ ((pi as u64) << 32) ^ cycle as u64;
             match sim.measure(&mut localizer, cycle_seed) {
@@ -198,8 +217,17 @@ pub fn evaluate(
                     time += localizer_time;
                     positions.push(Vector3::from(fix.position_in_left_m));
                     headings.push(Vector3::from(fix.heading_in_left));
-                    seg_err[0] += (fix.segment_lengths_m[0] - line.lbm_m()).abs();
-                    seg_err[1] += (fix.segment_lengths_m[1] - line.lmf_m()).abs();
+                    let err = [
+                        (fix.segment_lengths_m[0] - line.lbm_m()).abs(),
+                        (fix.segment_lengths_m[1] - line.lmf_m()).abs(),
+                    ];
+                    let slot = usize::from(mode == FixMode::Merged);
+                    if err.iter().all(|e| e.is_finite()) {
+                        seg_err[slot][0] += err[0];
+                        seg_err[slot][1] += err[1];
+                        seg_n[slot] += 1;
+                    }
+                    merged += usize::from(mode == FixMode::Merged);
                     sequential += usize::from(mode == FixMode::Sequential);
                 }
                 Err(e) => {
@@ -239,10 +267,12 @@ pub fn evaluate(
             placement: *placement,
             fixes: n,
             failed,
+            merged,
             sequential,
             precision_mm,
             heading_precision_deg,
-            segment_error_mm: seg_err.map(|s| s / n.max(1) as f64 * 1000.0),
+            segment_error_mm: mean_mm(seg_err[0], seg_n[0]),
+            merged_segment_error_mm: mean_mm(seg_err[1], seg_n[1]),
             accuracy_mm: (mean_p - truth[1].coords).norm() * 1000.0,
             heading_error_deg: angle(&mean_o, &true_heading),
         });
@@ -260,6 +290,7 @@ pub fn evaluate(
         segment_inaccuracy_mm: results
             .iter()
             .flat_map(|r| r.segment_error_mm)
+            .filter(|e| e.is_finite())
             .fold(0.0, f64::max),
         max_accuracy_mm: results.iter().map(|r| r.accuracy_mm).fold(0.0, f64::max),
         fixes_per_s: total_fixes as f64 / time.as_secs_f64().max(1e-9),

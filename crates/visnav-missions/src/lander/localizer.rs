@@ -4,11 +4,13 @@ use anyhow::{Context, Result, anyhow, bail};
 use nalgebra::Point2;
 use serde::Serialize;
 use visnav_control::brightness::SpotMeasurement;
+use visnav_detect::led::Detections;
 use visnav_detect::led::{Config as LedConfig, LedDetector};
 use visnav_geom::StereoRig;
 use visnav_image::ImageView;
 use visnav_pose::constellation::{
-    LineConstellation, LineFitConfig, LineFix, StereoConfig, StereoLineLocalizer,
+    LineConstellation, LineFitConfig, LineFix, MergedFitConfig, MergedLineFitter, SpotObservation,
+    StereoConfig, StereoLineLocalizer,
 };
 
 /// How a fix was obtained.
@@ -17,16 +19,31 @@ use visnav_pose::constellation::{
 pub enum FixMode {
     /// One on/off pair with all three LEDs lit (the paper's method).
     Pair,
+    /// One on/off pair in which LEDs merged (or one was unseen) in an image: the line's pose
+    /// fitted to the blobs of both images ([`MergedLineFitter`]).
+    Merged,
     /// Each LED lit alone (one-hot blink codes), three frames plus the pair's dark frame.
     Sequential,
 }
 
-/// The lander's localizer: two LED detectors and the stereo line fit. Allocates once.
+/// A fix from one on/off set and how it was obtained.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SetFix {
+    /// The LED line fix in the left camera frame.
+    pub fix: LineFix,
+    /// [`FixMode::Pair`] or [`FixMode::Merged`].
+    pub mode: FixMode,
+}
+
+/// The lander's localizer: two LED detectors, the stereo line fit and, when an image shows
+/// fewer separate LEDs than there are, the model fit to the blobs of both images. Allocates
+/// once (the model fit's hypothesis search allocates when it runs).
 #[derive(Debug)]
 pub struct LanderLocalizer {
     left: LedDetector,
     right: LedDetector,
     localizer: StereoLineLocalizer,
+    merged: MergedLineFitter,
     left_px: Vec<Point2<f64>>,
     right_px: Vec<Point2<f64>>,
 }
@@ -44,6 +61,8 @@ impl LanderLocalizer {
             right: detector()?,
             localizer: StereoLineLocalizer::new(rig, stereo, line, LineFitConfig::default())
                 .context("stereo line localizer")?,
+            merged: MergedLineFitter::new(rig, line, MergedFitConfig::default())
+                .context("merged-LED line fitter")?,
             left_px: Vec::with_capacity(8),
             right_px: Vec::with_capacity(8),
         })
@@ -70,7 +89,8 @@ impl LanderLocalizer {
         self.localizer.last_matches().points.len()
     }
 
-    /// The fix from one on/off pair per camera (all LEDs lit in the on frames).
+    /// The fix from one on/off pair per camera (all LEDs lit in the on frames); see
+    /// [`Self::fix_set`].
     pub fn fix_pair(
         &mut self,
         left_on: &ImageView<'_, u8>,
@@ -78,26 +98,68 @@ impl LanderLocalizer {
         right_on: &ImageView<'_, u8>,
         right_off: &ImageView<'_, u8>,
     ) -> Result<LineFix> {
+        Ok(self.fix_set(left_on, left_off, right_on, right_off)?.fix)
+    }
+
+    /// The fix from one on/off pair per camera, and how it was obtained. When both images
+    /// show three or more separate LEDs, none of them split from a merged region, the
+    /// paper's pairwise triangulation and line fit ([`FixMode::Pair`]); otherwise, or when
+    /// that fails, the line's pose fitted to the blobs of both images, merged regions as
+    /// the mean of the LEDs they hold ([`FixMode::Merged`]).
+    pub fn fix_set(
+        &mut self,
+        left_on: &ImageView<'_, u8>,
+        left_off: &ImageView<'_, u8>,
+        right_on: &ImageView<'_, u8>,
+        right_off: &ImageView<'_, u8>,
+    ) -> Result<SetFix> {
         let l = self
             .left
             .detect_differential(left_on, left_off)
             .context("left LEDs")?;
+        let left_split = l.blobs.iter().any(|b| b.split_from.is_some());
         self.left_px.clear();
         self.left_px.extend(l.blobs.iter().map(blob_px));
         let r = self
             .right
             .detect_differential(right_on, right_off)
             .context("right LEDs")?;
+        let right_split = r.blobs.iter().any(|b| b.split_from.is_some());
         self.right_px.clear();
         self.right_px.extend(r.blobs.iter().map(blob_px));
-        if self.left_px.len() < 3 || self.right_px.len() < 3 {
-            bail!(
-                "found {} LEDs in the left image and {} in the right; need 3",
-                self.left_px.len(),
-                self.right_px.len()
-            );
+        let resolved = self.left_px.len() >= 3 && self.right_px.len() >= 3;
+        let pair_error = if resolved && !left_split && !right_split {
+            match self.localizer.fix(&self.left_px, &self.right_px) {
+                Ok(fix) => {
+                    return Ok(SetFix {
+                        fix,
+                        mode: FixMode::Pair,
+                    });
+                }
+                Err(e) => Some(e),
+            }
+        } else {
+            None
+        };
+        let left = observations(self.left.last());
+        let right = observations(self.right.last());
+        match self.merged.fit(&left, &right) {
+            Ok(m) => Ok(SetFix {
+                fix: m.fix,
+                mode: FixMode::Merged,
+            }),
+            Err(e) => match pair_error {
+                Some(pair) => Err(anyhow!(pair)).context(format!("and the merged-LED fit: {e}")),
+                None => bail!(
+                    "found {} separate LEDs in the left image and {} in the right, and no \
+                     assignment of the 3 LEDs to the {} + {} blobs fits: {e}",
+                    self.left_px.len(),
+                    self.right_px.len(),
+                    left.len(),
+                    right.len()
+                ),
+            },
         }
-        Ok(self.localizer.fix(&self.left_px, &self.right_px)?)
     }
 
     /// The fix from frames in which the LEDs were lit one at a time (`left_on[k]`: LED k alone).
@@ -125,6 +187,25 @@ impl LanderLocalizer {
         }
         Ok(self.localizer.fix(&self.left_px, &self.right_px)?)
     }
+}
+
+/// The blobs of one image as observations for the merged-LED fit: every blob that was not
+/// split from a merged region, and every merged region (split or not) as one blob.
+fn observations(d: &Detections) -> Vec<SpotObservation> {
+    d.blobs
+        .iter()
+        .filter(|b| b.split_from.is_none())
+        .map(|b| SpotObservation {
+            centroid_px: b.centroid_px,
+            signal: b.sum as f64,
+            moments_px2: b.moments_px2,
+        })
+        .chain(d.merged.iter().map(|m| SpotObservation {
+            centroid_px: m.centroid_px,
+            signal: m.sum as f64,
+            moments_px2: m.moments_px2,
+        }))
+        .collect()
 }
 
 /// A detected LED's centroid as a point.

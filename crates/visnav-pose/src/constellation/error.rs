@@ -54,6 +54,19 @@ pub enum ConstellationError {
         /// The configured budget.
         max: usize,
     },
+    /// The best assignment of LEDs to merged blobs leaves residuals far above the noise.
+    #[error(
+        "no assignment of the LEDs to the blobs fits: whitened residual RMS {normalized_rms:.2} \
+         above {max} ({hypotheses} hypotheses refined)"
+    )]
+    ModelMisfit {
+        /// RMS of the whitened residuals of the best hypothesis.
+        normalized_rms: f64,
+        /// The configured bound.
+        max: f64,
+        /// Hypotheses refined.
+        hypotheses: usize,
+    },
     /// A fit whose geometry does not determine the answer.
     #[error("degenerate fit: {why}")]
     Degenerate {

@@ -16,6 +16,9 @@
 //!   midpoint method, each with a 3x3 covariance in the left camera frame ([`stereo`]).
 //! * [`fit_line`] ([`LineConstellation`], [`LineFitConfig`]) → [`LineFix`]: the asymmetric line
 //!   fit with a 6x6 covariance of position and heading ([`mod@line`]).
+//! * [`MergedLineFitter`] ([`MergedFitConfig`], [`SpotObservation`]) → [`MergedLineFix`]:
+//!   the line's five-parameter pose fitted to the blobs of both images when LEDs merge or
+//!   one is unseen in one image ([`merged`]).
 //! * [`fit_rigid`] ([`RigidConstellation`], [`RigidFitConfig`]) → [`RigidFix`]: any rigid
 //!   constellation of 3 to 12 LEDs, correspondence search, weighted Kabsch/Umeyama and a
 //!   Gauss-Newton refinement with the full point covariances; a 6-DOF pose and its covariance
@@ -51,11 +54,13 @@
 
 mod error;
 pub mod line;
+pub mod merged;
 pub mod rigid;
 pub mod stereo;
 
 pub use error::ConstellationError;
 pub use line::{LineConstellation, LineFitConfig, LineFix, fit_line};
+pub use merged::{MergedFitConfig, MergedLineFitter, MergedLineFix, SpotObservation};
 pub use rigid::{RigidConstellation, RigidFitConfig, RigidFix, fit_rigid};
 pub use stereo::{
     StereoConfig, StereoMatches, StereoPoint, StereoTriangulator, TriangulationMethod,

@@ -53,10 +53,11 @@ pub enum Command {
 /// Prints the table of an evaluation.
 pub fn print_table(e: &Evaluation) {
     println!(
-        "{:>7} {:>6} {:>6} {:>5} {:>13} {:>12} {:>15} {:>12} {:>12}",
+        "{:>7} {:>6} {:>6} {:>6} {:>5} {:>13} {:>12} {:>15} {:>12} {:>12}",
         "range_m",
         "fixes",
         "failed",
+        "merged",
         "seq",
         "precision_mm",
         "heading_deg",
@@ -66,10 +67,11 @@ pub fn print_table(e: &Evaluation) {
     );
     for r in &e.placements {
         println!(
-            "{:>7.2} {:>6} {:>6} {:>5} {:>13.2} {:>12.3} {:>7.2}/{:<7.2} {:>12.1} {:>12.2}",
+            "{:>7.2} {:>6} {:>6} {:>6} {:>5} {:>13.2} {:>12.3} {:>7.2}/{:<7.2} {:>12.1} {:>12.2}",
             r.placement.range_m,
             r.fixes,
             r.failed,
+            r.merged,
             r.sequential,
             r.precision_mm,
             r.heading_precision_deg,
@@ -96,6 +98,7 @@ pub fn plot(e: &Evaluation) -> String {
             .placements
             .iter()
             .map(|r| (r.placement.range_m, f(r)))
+            .filter(|p| p.1.is_finite())
             .collect();
         v.sort_by(|a, b| a.0.total_cmp(&b.0));
         v

@@ -11,10 +11,11 @@
 //!   pseudo-terminal, and the rover is where the simulated vehicle's truth topic says: the
 //!   source subscribes to it, the node does not.
 //!
-//! [`measure`] is the lander's measurement on any of them: an on/off pair and, when that pair
-//! cannot resolve the three LEDs, the one-hot frames against the pair's dark frame.
+//! [`measure`] is the lander's measurement on any of them: an on/off pair (with LEDs merged in
+//! an image, the model fit to both images' blobs) and, only when that set cannot be solved,
+//! the one-hot frames against the pair's dark frame.
 
-use super::localizer::{FixMode, LanderLocalizer};
+use super::localizer::{FixMode, LanderLocalizer, SetFix};
 use anyhow::{Context, Result, anyhow};
 use std::time::{Duration, Instant};
 use visnav_bus::Message;
@@ -87,13 +88,13 @@ pub fn measure(
         .capture([false; 3])?
         .ok_or_else(|| anyhow!("{}: no dark frame after the lit one", source.describe()))?;
     let start = Instant::now();
-    let pair = localizer.fix_pair(&on[0].view(), &off[0].view(), &on[1].view(), &off[1].view());
+    let pair = localizer.fix_set(&on[0].view(), &off[0].view(), &on[1].view(), &off[1].view());
     let mut localizer_time = start.elapsed();
     let pair_error = match pair {
-        Ok(fix) => {
+        Ok(SetFix { fix, mode }) => {
             return Ok(Some(Measurement {
                 fix,
-                mode: FixMode::Pair,
+                mode,
                 localizer_time,
             }));
         }
