@@ -36,10 +36,12 @@ fn paper_experiment_meets_the_goals() {
         "segment inaccuracy {} mm",
         e.segment_inaccuracy_mm
     );
-    // The overlapping placement needed the one-LED-at-a-time frames, and got its fixes.
+    // Every set gave its fix from the on/off pair alone: the overlapping placement (all three
+    // LEDs on one left pixel) and the 8 m one (two LEDs merged in the right image) by the
+    // merged-LED fit, none from the one-LED-at-a-time frames.
     let overlap = e.placements.iter().find(|r| r.placement.overlap).unwrap();
-    assert_eq!(overlap.sequential, overlap.fixes);
-    assert_eq!(overlap.fixes, 5);
+    assert_eq!(overlap.merged, 5);
+    assert!(e.placements.iter().all(|r| r.sequential == 0), "{e:#?}");
     // With the calibration error (0.01 deg of relative rotation, 0.3 px of principal point)
     // the mean fix is off by a few centimetres at 7.5 m: stereo depth error grows with range^2.
     assert!(
@@ -98,7 +100,7 @@ fn a_glint_that_changes_between_frames_does_not_move_the_fix() {
 }
 
 #[test]
-fn merged_leds_give_an_error_not_a_wrong_fix_and_the_sequential_frames_recover() {
+fn merged_leds_are_fixed_from_the_single_set_and_the_sequential_frames_agree() {
     let mut sim = SimulatedLander::new(SensorNoise::On).unwrap();
     let rig = *sim.true_rig();
     let mut loc = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2()).unwrap();
@@ -107,20 +109,39 @@ fn merged_leds_give_an_error_not_a_wrong_fix_and_the_sequential_frames_recover()
     sim.set_brightness_for_range(p.range_m).unwrap();
     let truth = sim.truth_leds_in_left();
     let [lon, loff, ron, roff] = sim.capture_set([true; 3], 3).unwrap();
-    assert!(
-        loc.fix_pair(&lon.view(), &loff.view(), &ron.view(), &roff.view())
-            .is_err()
-    );
+    let single = loc
+        .fix_set(&lon.view(), &loff.view(), &ron.view(), &roff.view())
+        .unwrap();
+    assert_eq!(single.mode, FixMode::Merged);
     let m = sim.measure(&mut loc, 3).unwrap();
-    let fix = m.fix;
-    assert_eq!(m.mode, FixMode::Sequential);
-    for (k, led) in fix.leds_in_left_m.iter().enumerate() {
+    assert_eq!(m.mode, FixMode::Merged);
+    // The one-hot frames, the cross-check, give the same LEDs within millimetres.
+    let e = error_mm(single.fix.position_in_left_m, &truth[1]);
+    assert!(e < 5.0, "merged fit off by {e} mm");
+    let sequential = {
+        let mut singles = Vec::new();
+        for k in 0..3 {
+            let mut lit = [false; 3];
+            lit[k] = true;
+            singles.push(sim.capture_set(lit, 30 + k as u64).unwrap());
+        }
+        let l = [0, 1, 2].map(|k| singles[k][0].view());
+        let r = [0, 1, 2].map(|k| singles[k][2].view());
+        loc.fix_sequential(&l, &loff.view(), &r, &roff.view())
+            .unwrap()
+    };
+    for (k, led) in sequential.leds_in_left_m.iter().enumerate() {
         assert!(
             error_mm(*led, &truth[k]) < 15.0,
             "LED {k}: {} mm",
             error_mm(*led, &truth[k])
         );
     }
+    let d = error_mm(
+        single.fix.position_in_left_m,
+        &Point3::from(sequential.position_in_left_m),
+    );
+    assert!(d < 5.0, "merged fit and one-hot frames differ by {d} mm");
 }
 
 /// Runs `visnav node lander ARGS --jsonl` (alone: with Zenoh, a port of its own and no peers)

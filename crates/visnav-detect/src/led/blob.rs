@@ -88,6 +88,8 @@ pub struct MergedBlob {
     pub peak: u8,
     /// Whether it was split into two blobs (two peaks with a saddle between them).
     pub split: bool,
+    /// Another region's pixels lay inside its enlarged box (see [`LedBlob::crowded`]).
+    pub crowded: bool,
 }
 
 /// Why a connected region was not reported as an LED.

@@ -633,6 +633,7 @@ impl LedDetector {
                     pixel_count: region.count,
                     peak: region.peak,
                     split: split.is_some(),
+                    crowded: m.crowded,
                 });
                 let Some(spots) = split else {
                     self.out.diagnostics.rejected_not_round += 1;

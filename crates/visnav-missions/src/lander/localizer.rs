@@ -26,6 +26,15 @@ pub enum FixMode {
     Sequential,
 }
 
+/// Blobs per image of a set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BlobCounts {
+    /// In the left image.
+    pub left: usize,
+    /// In the right image.
+    pub right: usize,
+}
+
 /// A fix from one on/off set and how it was obtained.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SetFix {
@@ -82,6 +91,15 @@ impl LanderLocalizer {
             peak,
             pixel_count: pixels,
         })
+    }
+
+    /// Blobs of the last set in each image as the merged-LED fit sees them (separate LEDs and
+    /// merged regions, split or not, each counted once).
+    pub fn last_blob_counts(&self) -> BlobCounts {
+        BlobCounts {
+            left: observations(self.left.last()).len(),
+            right: observations(self.right.last()).len(),
+        }
     }
 
     /// Stereo candidates (triangulated left/right pairings) of the last fix.
@@ -192,6 +210,12 @@ impl LanderLocalizer {
 /// The blobs of one image as observations for the merged-LED fit: every blob that was not
 /// split from a merged region, and every merged region (split or not) as one blob.
 fn observations(d: &Detections) -> Vec<SpotObservation> {
+    // The detector's centroid noise (0.03 px RMS on the lander's sweep) with a margin, and
+    // the bias a neighbour's tails leave in a crowded window (up to about 0.3 px).
+    let sigma = |crowded: bool| if crowded { 0.25 } else { 0.05 };
+    let radius = |b: &visnav_detect::led::BoundingBox| {
+        0.5 * f64::from(b.width).hypot(f64::from(b.height)) + 1.0
+    };
     d.blobs
         .iter()
         .filter(|b| b.split_from.is_none())
@@ -199,11 +223,15 @@ fn observations(d: &Detections) -> Vec<SpotObservation> {
             centroid_px: b.centroid_px,
             signal: b.sum as f64,
             moments_px2: b.moments_px2,
+            sigma_px: sigma(b.crowded),
+            radius_px: radius(&b.bbox),
         })
         .chain(d.merged.iter().map(|m| SpotObservation {
             centroid_px: m.centroid_px,
             signal: m.sum as f64,
             moments_px2: m.moments_px2,
+            sigma_px: sigma(m.crowded),
+            radius_px: radius(&m.bbox),
         }))
         .collect()
 }

@@ -43,6 +43,6 @@ pub use experiment::{
     Calibration, Evaluation, ExperimentConfig, Placement, PlacementResult, calibration_with_error,
     evaluate, paper_placements,
 };
-pub use localizer::{FixMode, LanderLocalizer, SetFix};
-pub use simulated::{SensorNoise, SimulatedLander};
+pub use localizer::{BlobCounts, FixMode, LanderLocalizer, SetFix};
+pub use simulated::{AimAt, SensorNoise, SimulatedLander};
 pub use track::{TrackRecord, track};

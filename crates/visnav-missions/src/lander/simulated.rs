@@ -25,6 +25,15 @@ pub enum SensorNoise {
     Off,
 }
 
+/// The camera [`SimulatedLander::place_aimed`] points the LED line at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AimAt {
+    /// The left camera's centre.
+    LeftCamera,
+    /// The right camera's centre.
+    RightCamera,
+}
+
 /// The simulated lander: its true stereo head, the ground, the rover's LEDs and a marker board
 /// on a real (pseudo-terminal) serial line whose firmware emulator drives the simulated LEDs.
 pub struct SimulatedLander {
@@ -109,6 +118,31 @@ impl SimulatedLander {
             self.sim
                 .place_rover(Isometry3::from_parts(Translation3::from(t), rotation));
         }
+    }
+
+    /// Puts the rover at `p`'s range and bearing with its LED line aimed along the ray from
+    /// `camera` through the middle LED, then turned by `turn_rad` about the vertical: with no
+    /// turn the three LEDs overlap exactly in that camera's image, a small turn spreads them
+    /// by a few pixels (partly merged spots).
+    pub fn place_aimed(&mut self, p: &Placement, camera: AimAt, turn_rad: f64) {
+        let (x, y) = (p.range_m * p.bearing.cos(), p.range_m * p.bearing.sin());
+        self.sim.place_ground_pose(x, y, p.bearing + p.heading);
+        let middle_in_body = self.sim.plate().leds_in_body()[1];
+        let middle = self.sim.world_from_rover() * middle_in_body;
+        let world_from_left = self.sim.world_from_left();
+        let left_from_camera = match camera {
+            AimAt::LeftCamera => Vector3::zeros(),
+            AimAt::RightCamera => self.sim.true_rig().right_centre_in_left(),
+        };
+        let centre = world_from_left * Point3::from(left_from_camera);
+        let dir = (middle - centre).normalize();
+        let turn = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), turn_rad);
+        let rotation = turn
+            * UnitQuaternion::rotation_between(&Vector3::x(), &dir)
+                .unwrap_or_else(UnitQuaternion::identity);
+        let t = middle.coords - rotation * middle_in_body.coords;
+        self.sim
+            .place_rover(Isometry3::from_parts(Translation3::from(t), rotation));
     }
 
     /// True back, middle and front LED positions in the left camera frame.

@@ -58,14 +58,18 @@ pub struct SpotObservation {
     pub signal: f64,
     /// Second central moments `[xx, yy, xy]` of the blob's intensity weights, px^2.
     pub moments_px2: [f64; 3],
+    /// Standard deviation of the centroid per axis, pixels (larger for a blob whose window
+    /// held a neighbour's tails).
+    pub sigma_px: f64,
+    /// Distance from the centroid within which the LEDs it holds must project: half the
+    /// diagonal of the blob's box plus a pixel.
+    pub radius_px: f64,
 }
 
 /// Settings of [`MergedLineFitter`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct MergedFitConfig {
-    /// Standard deviation of a centroid coordinate, pixels.
-    pub pixel_sigma_px: f64,
     /// Relative standard deviation of an LED's signal estimate (sets the uncertainty of a
     /// merged blob's shares).
     pub brightness_sigma: f64,
@@ -90,15 +94,14 @@ pub struct MergedFitConfig {
 impl Default for MergedFitConfig {
     fn default() -> Self {
         Self {
-            pixel_sigma_px: 0.05,
             brightness_sigma: 0.03,
-            omission_penalty: 9.21,
+            omission_penalty: 30.0,
             max_omissions: 2,
             max_observations: 4,
             refine_best: 6,
             max_normalized_rms: 6.0,
             moment_sigma_px2: 0.3,
-            moment_sigma_rel: 0.15,
+            moment_sigma_rel: 0.05,
         }
     }
 }
@@ -108,9 +111,6 @@ impl MergedFitConfig {
     /// observation and one refined seed).
     pub fn validate(&self) -> Result<(), ConstellationError> {
         let bad = |what, why| Err(ConstellationError::InvalidConfig { what, why });
-        if !(self.pixel_sigma_px.is_finite() && self.pixel_sigma_px > 0.0) {
-            return bad("pixel_sigma_px", "must be finite and positive");
-        }
         if !(self.brightness_sigma.is_finite() && self.brightness_sigma >= 0.0) {
             return bad("brightness_sigma", "must be finite and non-negative");
         }
@@ -311,6 +311,8 @@ struct Normal {
     g: SVector<f64, 7>,
     chi2: f64,
     residuals: usize,
+    /// LEDs predicted outside the blob that holds them.
+    outside: usize,
 }
 
 impl MergedLineFitter {
@@ -350,7 +352,13 @@ impl MergedLineFitter {
         let sorted = |v: &[SpotObservation]| {
             let mut v: Vec<SpotObservation> = v
                 .iter()
-                .filter(|o| o.centroid_px.iter().all(|c| c.is_finite()) && o.signal.is_finite())
+                .filter(|o| {
+                    o.centroid_px.iter().all(|c| c.is_finite())
+                        && o.signal.is_finite()
+                        && o.sigma_px.is_finite()
+                        && o.sigma_px > 0.0
+                        && o.radius_px.is_finite()
+                })
                 .copied()
                 .collect();
             v.sort_by(|a, b| b.signal.total_cmp(&a.signal));
@@ -418,6 +426,10 @@ impl MergedLineFitter {
                     continue;
                 };
                 refined += 1;
+                // A blob holds only LEDs that project inside it.
+                if n.outside > 0 {
+                    continue;
+                }
                 let cost = n.chi2 + floor;
                 match &best {
                     Some((c, ..)) if cost >= *c => {
@@ -626,13 +638,13 @@ impl MergedLineFitter {
         let cfg = &self.config;
         let leds = state.leds();
         let [t1, t2] = state.tangents();
-        let sigma2 = cfg.pixel_sigma_px * cfg.pixel_sigma_px;
         let bs2 = cfg.brightness_sigma * cfg.brightness_sigma;
         let mut out = Normal {
             h: SMatrix::zeros(),
             g: SVector::zeros(),
             chi2: 0.0,
             residuals: 0,
+            outside: 0,
         };
         for c in 0..2 {
             // Each LED's pixel and d pixel / d (P, two angles, lbm, lmf).
@@ -669,7 +681,7 @@ impl MergedLineFitter {
                 if members == 0 {
                     continue;
                 }
-                let mut cov = Matrix2::identity() * sigma2;
+                let mut cov = Matrix2::identity() * (blob.sigma_px * blob.sigma_px);
                 // The spread about the mean and its Jacobian (the mean's own motion drops
                 // out: sum_i w_i d_i = 0).
                 let mut spread = [0.0; 3];
@@ -678,6 +690,9 @@ impl MergedLineFitter {
                     let (u, j) = proj[i]?;
                     let w = model.shares[c][i];
                     let d = u - mean;
+                    if (u - Vector2::from(blob.centroid_px)).norm() > blob.radius_px {
+                        out.outside += 1;
+                    }
                     cov += d * d.transpose() * (bs2 * w * w);
                     spread[0] += w * d.x * d.x;
                     spread[1] += w * d.y * d.y;
@@ -815,6 +830,8 @@ mod tests {
                     centroid_px: [m.x, m.y],
                     signal: 1000.0 * g.len() as f64,
                     moments_px2: [0.6 + spread[0], 0.6 + spread[1], spread[2]],
+                    sigma_px: 0.05,
+                    radius_px: 3.0 + (spread[0] + spread[1]).sqrt() * 2.0,
                 }
             })
             .collect()
@@ -908,6 +925,8 @@ mod tests {
             centroid_px: [100.0, 200.0],
             signal: 1500.0,
             moments_px2: [0.6, 0.6, 0.0],
+            sigma_px: 0.05,
+            radius_px: 3.0,
         });
         let r = blobs(&rig, 1, &leds, &[&[0], &[1], &[2]]);
         let fix = fitter.fit(&l, &r).unwrap();
@@ -921,7 +940,7 @@ mod tests {
         let line = LineConstellation::micro_rosa_2();
         for bad in [
             MergedFitConfig {
-                pixel_sigma_px: 0.0,
+                moment_sigma_px2: 0.0,
                 ..Default::default()
             },
             MergedFitConfig {
@@ -945,6 +964,8 @@ mod tests {
             centroid_px: [f64::NAN, 1.0],
             signal: 1.0,
             moments_px2: [0.6, 0.6, 0.0],
+            sigma_px: 0.05,
+            radius_px: 3.0,
         }; 3];
         assert!(fitter.fit(&nan, &nan).is_err());
     }
