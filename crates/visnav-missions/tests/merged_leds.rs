@@ -10,7 +10,7 @@
 use nalgebra::{Matrix3, Point3, Vector3};
 use visnav_geom::StereoRig;
 use visnav_missions::lander::{
-    AimAt, FixMode, LanderLocalizer, Placement, SensorNoise, SimulatedLander,
+    AimAt, FixMode, LanderLocalizer, MergedLeds, Placement, SensorNoise, SimulatedLander,
 };
 use visnav_pose::constellation::LineConstellation;
 
@@ -64,7 +64,13 @@ fn run_set(
     sim.set_brightness_for_range(range_m).unwrap();
     let truth = sim.truth_leds_in_left();
     let [lon, loff, ron, roff] = sim.capture_set([true; 3], seed).unwrap();
-    let result = loc.fix_set(&lon.view(), &loff.view(), &ron.view(), &roff.view());
+    let result = loc.fix_set(
+        &lon.view(),
+        &loff.view(),
+        &ron.view(),
+        &roff.view(),
+        MergedLeds::Fit,
+    );
     let counts = loc.last_blob_counts();
     let one_spot_each = counts.left == 1 && counts.right == 1;
     match result {
@@ -135,9 +141,7 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
             .enumerate()
         {
             for (ti, sep_px) in [0.0, 1.5, 2.5, 4.0, -2.5].into_iter().enumerate() {
-                let turn = (sep_px * range_m / (686.0 * 0.10) as f64)
-                    .clamp(-0.9, 0.9)
-                    .asin();
+                let turn = (sep_px * range_m / (686.0 * 0.10)).clamp(-0.9, 0.9).asin();
                 sim.place_aimed(&placement(range_m, 0.0), aim, turn);
                 let truth = sim.truth_leds_in_left();
                 let gaps = [0, 1].map(|c| nearest_gaps_px(&rig, c, &truth));

@@ -10,7 +10,7 @@ use nalgebra::{Point3, Vector3};
 use std::path::PathBuf;
 use std::process::Command;
 use visnav_missions::lander::{
-    ExperimentConfig, FixMode, LanderLocalizer, SensorNoise, SimulatedLander, evaluate,
+    ExperimentConfig, FixMode, LanderLocalizer, MergedLeds, SensorNoise, SimulatedLander, evaluate,
     paper_placements,
 };
 use visnav_pose::constellation::LineConstellation;
@@ -36,12 +36,12 @@ fn paper_experiment_meets_the_goals() {
         "segment inaccuracy {} mm",
         e.segment_inaccuracy_mm
     );
-    // Every set gave its fix from the on/off pair alone: the overlapping placement (all three
-    // LEDs on one left pixel) and the 8 m one (two LEDs merged in the right image) by the
-    // merged-LED fit, none from the one-LED-at-a-time frames.
+    // The overlapping placement needed the one-LED-at-a-time frames, and got its fixes (with
+    // the marker board in the loop the one-hot frames serve merged LEDs; see
+    // `source::measure`).
     let overlap = e.placements.iter().find(|r| r.placement.overlap).unwrap();
-    assert_eq!(overlap.merged, 5);
-    assert!(e.placements.iter().all(|r| r.sequential == 0), "{e:#?}");
+    assert_eq!(overlap.sequential, overlap.fixes);
+    assert_eq!(overlap.fixes, 5);
     // With the calibration error (0.01 deg of relative rotation, 0.3 px of principal point)
     // the mean fix is off by a few centimetres at 7.5 m: stereo depth error grows with range^2.
     assert!(
@@ -110,11 +110,18 @@ fn merged_leds_are_fixed_from_the_single_set_and_the_sequential_frames_agree() {
     let truth = sim.truth_leds_in_left();
     let [lon, loff, ron, roff] = sim.capture_set([true; 3], 3).unwrap();
     let single = loc
-        .fix_set(&lon.view(), &loff.view(), &ron.view(), &roff.view())
+        .fix_set(
+            &lon.view(),
+            &loff.view(),
+            &ron.view(),
+            &roff.view(),
+            MergedLeds::Fit,
+        )
         .unwrap();
     assert_eq!(single.mode, FixMode::Merged);
+    // With the marker board in the loop the lander takes the one-hot frames instead.
     let m = sim.measure(&mut loc, 3).unwrap();
-    assert_eq!(m.mode, FixMode::Merged);
+    assert_eq!(m.mode, FixMode::Sequential);
     // The one-hot frames, the cross-check, give the same LEDs within millimetres.
     let e = error_mm(single.fix.position_in_left_m, &truth[1]);
     assert!(e < 5.0, "merged fit off by {e} mm");

@@ -26,6 +26,11 @@ pub enum FixMode {
     Sequential,
 }
 
+/// How much worse (chi^2) the second-best assignment of LEDs to merged blobs must fit than
+/// the best for the merged-LED fit to count as a fix (the 99.9 % point of chi^2 with two
+/// degrees of freedom is 13.8).
+const MERGED_AMBIGUITY_MARGIN: f64 = 25.0;
+
 /// Blobs per image of a set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct BlobCounts {
@@ -33,6 +38,17 @@ pub struct BlobCounts {
     pub left: usize,
     /// In the right image.
     pub right: usize,
+}
+
+/// Whether a set whose images show fewer separate LEDs than there are is fitted as merged
+/// blobs ([`LanderLocalizer::fix_set`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MergedLeds {
+    /// Fit the line's pose to the blobs of both images ([`FixMode::Merged`]).
+    Fit,
+    /// Refuse the set (a source that can light the LEDs one at a time does better with its
+    /// one-hot frames: see `source::measure`).
+    Refuse,
 }
 
 /// A fix from one on/off set and how it was obtained.
@@ -116,7 +132,9 @@ impl LanderLocalizer {
         right_on: &ImageView<'_, u8>,
         right_off: &ImageView<'_, u8>,
     ) -> Result<LineFix> {
-        Ok(self.fix_set(left_on, left_off, right_on, right_off)?.fix)
+        Ok(self
+            .fix_set(left_on, left_off, right_on, right_off, MergedLeds::Fit)?
+            .fix)
     }
 
     /// The fix from one on/off pair per camera, and how it was obtained. When both images
@@ -130,6 +148,7 @@ impl LanderLocalizer {
         left_off: &ImageView<'_, u8>,
         right_on: &ImageView<'_, u8>,
         right_off: &ImageView<'_, u8>,
+        merged: MergedLeds,
     ) -> Result<SetFix> {
         let l = self
             .left
@@ -159,9 +178,32 @@ impl LanderLocalizer {
         } else {
             None
         };
+        if merged == MergedLeds::Refuse {
+            return match pair_error {
+                Some(e) => Err(e.into()),
+                None => bail!(
+                    "found {} LEDs in the left image and {} in the right; need 3 separate ones",
+                    self.left_px.len(),
+                    self.right_px.len()
+                ),
+            };
+        }
         let left = observations(self.left.last());
         let right = observations(self.right.last());
         match self.merged.fit(&left, &right) {
+            // Two assignments that fit about as well are a guess, not a fix: the caller falls
+            // back to the one-hot frames where it can.
+            Ok(m)
+                if m.runner_up_cost
+                    .is_some_and(|u| u - m.cost < MERGED_AMBIGUITY_MARGIN) =>
+            {
+                bail!(
+                    "LEDs merged in an image and two assignments of them fit alike (cost {:.1} \
+                     against {:.1})",
+                    m.cost,
+                    m.runner_up_cost.unwrap_or(f64::NAN)
+                )
+            }
             Ok(m) => Ok(SetFix {
                 fix: m.fix,
                 mode: FixMode::Merged,

@@ -260,8 +260,8 @@ impl Model<'_> {
         let mut n = 0.0;
         for (o, blob) in self.blobs[c].iter().enumerate() {
             if self.members(c, o).count() == 1 {
-                for k in 0..3 {
-                    sum[k] += blob.moments_px2[k];
+                for (acc, m) in sum.iter_mut().zip(blob.moments_px2) {
+                    *acc += m;
                 }
                 n += 1.0;
             }
@@ -868,7 +868,8 @@ mod tests {
         let one = |i: usize| vec![i];
         // (heading, left groups, right groups): back and middle 2-4 px apart in one image
         // or in both, all three on one pixel of the left image.
-        let cases: [(Vector3<f64>, Vec<Vec<usize>>, Vec<Vec<usize>>); 4] = [
+        type Groups = Vec<Vec<usize>>;
+        let cases: [(Vector3<f64>, Groups, Groups); 4] = [
             (
                 toward(Vector3::zeros(), p, 0.26),
                 vec![vec![0, 1], one(2)],
