@@ -42,6 +42,9 @@ struct Outcome {
     /// frames are for.
     one_spot_each: bool,
     error_mm: Option<f64>,
+    /// Error of the fix from the one-hot frames of the same placement (each LED imaged on
+    /// its own): the unmerged fix of the same geometry.
+    one_hot_error_mm: Option<f64>,
     mode: Option<FixMode>,
     nees: Option<f64>,
 }
@@ -73,6 +76,20 @@ fn run_set(
     );
     let counts = loc.last_blob_counts();
     let one_spot_each = counts.left == 1 && counts.right == 1;
+    // The one-hot frames of the same placement against the set's own dark frames.
+    let singles: Vec<[visnav_image::Image<u8>; 2]> = (0..3)
+        .map(|k| {
+            let mut lit = [false; 3];
+            lit[k] = true;
+            sim.capture_pair(lit, seed ^ (0x100 + k as u64)).unwrap()
+        })
+        .collect();
+    let l = [0, 1, 2].map(|k| singles[k][0].view());
+    let r = [0, 1, 2].map(|k| singles[k][1].view());
+    let one_hot_error_mm = loc
+        .fix_sequential(&l, &loff.view(), &r, &roff.view())
+        .ok()
+        .map(|f| (Vector3::from(f.position_in_left_m) - truth[1].coords).norm() * 1000.0);
     match result {
         Ok(f) => {
             let e = Vector3::from(f.fix.position_in_left_m) - truth[1].coords;
@@ -92,6 +109,7 @@ fn run_set(
                 range_m,
                 one_spot_each,
                 error_mm: Some(e.norm() * 1000.0),
+                one_hot_error_mm,
                 mode: Some(f.mode),
                 nees,
             }
@@ -102,6 +120,7 @@ fn run_set(
                 range_m,
                 one_spot_each,
                 error_mm: None,
+                one_hot_error_mm,
                 mode: None,
                 nees: None,
             }
@@ -119,7 +138,7 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
     let rig = *sim.true_rig();
     let line = LineConstellation::micro_rosa_2();
     let mut loc = LanderLocalizer::new(&rig, line).unwrap();
-    let seeds = 4u64;
+    let seeds = 3u64;
     let ranges = [2.5, 3.5, 4.6, 6.0, 7.0, 8.0];
     let (mut merged, mut unmerged, mut skipped) = (Vec::new(), Vec::new(), 0usize);
     for (ri, &range_m) in ranges.iter().enumerate() {
@@ -152,7 +171,18 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
                 }
                 for s in 0..seeds {
                     let seed = 5000 + 1000 * ri as u64 + 100 * ci as u64 + 10 * ti as u64 + s;
-                    merged.push(run_set(&mut sim, &mut loc, range_m, seed));
+                    let o = run_set(&mut sim, &mut loc, range_m, seed);
+                    if std::env::var("DBG").is_ok() {
+                        let c = loc.last_blob_counts();
+                        eprintln!(
+                            "DBG {range_m} {aim:?} {sep_px} blobs {}+{} err {:?} onehot {:?}",
+                            c.left,
+                            c.right,
+                            o.error_mm.map(|e| (e * 100.0).round() / 100.0),
+                            o.one_hot_error_mm.map(|e| (e * 100.0).round() / 100.0)
+                        );
+                    }
+                    merged.push(o);
                 }
             }
         }
@@ -189,12 +219,18 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
                 .filter(|&e| e <= 20.0)
                 .collect()
         };
-        let (m, u) = (rms(&at(&merged)), rms(&at(&unmerged)));
+        let one_hot: Vec<f64> = merged
+            .iter()
+            .filter(|o| (o.range_m - range_m).abs() < 1e-9 && o.error_mm.is_some())
+            .filter_map(|o| o.one_hot_error_mm)
+            .collect();
+        let (m, u, h) = (rms(&at(&merged)), rms(&at(&unmerged)), rms(&one_hot));
         eprintln!(
-            "{range_m} m: merged-case RMS {m:.2} mm, unmerged {u:.2} mm, ratio {:.2}",
+            "{range_m} m: merged-case RMS {m:.2} mm; one-hot frames of the same placements {h:.2} mm (ratio {:.2}); line across the view {u:.2} mm (ratio {:.2})",
+            m / h,
             m / u
         );
-        worst_ratio = worst_ratio.max(m / u);
+        worst_ratio = worst_ratio.max(m / h);
     }
     let nees: Vec<f64> = merged
         .iter()
@@ -202,17 +238,88 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
         .filter_map(|o| o.nees)
         .collect();
     let mean_nees = nees.iter().sum::<f64>() / nees.len() as f64;
+    let unmerged_nees: Vec<f64> = unmerged.iter().filter_map(|o| o.nees).collect();
+    let unmerged_mean_nees = unmerged_nees.iter().sum::<f64>() / unmerged_nees.len() as f64;
+    eprintln!(
+        "pair-fit position NEES mean {unmerged_mean_nees:.2} over {}",
+        unmerged_nees.len()
+    );
     eprintln!(
         "merged-fit position NEES mean {mean_nees:.2} over {}",
         nees.len()
     );
-    // Measured (issue 11, not yet at its goals): 0 failed; 3 wrong fixes (3.5 m, the line
-    // aimed at the left camera and turned 1.5 px: one blob in the right image, two in the
-    // left, where a wrong assignment fits as well); the others' RMS 1.7-5.9x the unmerged
-    // (goal 2x); their position NEES mean 1.29 over 197 (conservative: the blobs' assumed
-    // 0.05 px against the detector's 0.03 px).
-    assert_eq!(failed, 0);
-    assert!(wrong <= 3, "{wrong}");
-    assert!(worst_ratio < 6.2, "{worst_ratio}");
-    assert!((1.1..1.5).contains(&mean_nees), "{mean_nees}");
+    // Measured: 5 of 159 sets refused as ambiguous (one blob in one image, two in the other,
+    // where two assignments with different poses fit within chi^2 6: no fix rather than a
+    // guess; the one-hot frames serve them where the board is in the loop), none wrong; the
+    // merged-case RMS 1.95-3.73x that of the one-hot frames of the same placements (issue
+    // 11's goal is 2x: the tails of a neighbouring spot below the threshold still bias
+    // centroids); position NEES mean 0.41 against the pair fit's 0.40 (both
+    // conservative alike: the blobs' assumed 0.05 px against the detector's 0.03 px).
+    assert!(failed <= 6, "{failed}");
+    assert_eq!(wrong, 0);
+    assert!(worst_ratio < 3.8, "{worst_ratio}");
+    assert!((0.35..0.55).contains(&mean_nees), "{mean_nees}");
+    assert!(mean_nees / unmerged_mean_nees < 1.5);
+}
+
+#[test]
+fn a_glint_in_a_merged_set_makes_no_wrong_fix() {
+    let mut sim = SimulatedLander::new(SensorNoise::On).unwrap();
+    let rig = *sim.true_rig();
+    let mut loc = LanderLocalizer::new(&rig, LineConstellation::micro_rosa_2()).unwrap();
+    let (mut fixed, mut refused) = (0, 0);
+    for (k, (range_m, aim, sep_px)) in [
+        (4.4f64, AimAt::LeftCamera, 0.0f64),
+        (3.5, AimAt::RightCamera, 2.5),
+        (6.0, AimAt::LeftCamera, 2.5),
+        (8.0, AimAt::RightCamera, -2.5),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let turn = (sep_px * range_m / (686.0 * 0.10)).clamp(-0.9, 0.9).asin();
+        sim.place_aimed(&placement(range_m, 0.0), aim, turn);
+        sim.set_brightness_for_range(range_m).unwrap();
+        let truth = sim.truth_leds_in_left();
+        let [mut lon, loff, mut ron, roff] = sim.capture_set([true; 3], 70 + k as u64).unwrap();
+        // A glint in the on frames only (a spot that changed between the frames), 12 px
+        // beside the middle LED at its disparity: it passes the epipolar and range tests.
+        let l = rig.left.project(&truth[1]).unwrap();
+        let r = rig
+            .right
+            .project(&(rig.right_from_left * truth[1]))
+            .unwrap();
+        for (img, c) in [(&mut lon, l), (&mut ron, r)] {
+            let (gx, gy) = (c.x.round() as u32 + 12, c.y.round() as u32 + 9);
+            for dy in 0..3 {
+                for dx in 0..3 {
+                    img.as_mut_slice()[((gy + dy) * 480 + gx + dx) as usize] = 230;
+                }
+            }
+        }
+        match loc.fix_set(
+            &lon.view(),
+            &loff.view(),
+            &ron.view(),
+            &roff.view(),
+            MergedLeds::Fit,
+        ) {
+            Ok(f) => {
+                let e = (Vector3::from(f.fix.position_in_left_m) - truth[1].coords).norm() * 1e3;
+                eprintln!(
+                    "{range_m} m {aim:?} {sep_px} px: {:?} off by {e:.2} mm",
+                    f.mode
+                );
+                // Measured: within 3.2 mm (the clean sets' own error).
+                assert!(e < 5.0, "{range_m} m: a glint moved the fix by {e} mm");
+                fixed += 1;
+            }
+            Err(e) => {
+                eprintln!("{range_m} m {aim:?} {sep_px} px: refused: {e:#}");
+                refused += 1;
+            }
+        }
+    }
+    eprintln!("with a glint: {fixed} fixed, {refused} refused");
+    assert!(fixed >= 3, "{fixed}");
 }

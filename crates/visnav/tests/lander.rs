@@ -18,8 +18,10 @@ use visnav_pose::constellation::LineConstellation;
 #[test]
 fn paper_experiment_meets_the_goals() {
     // 5 cycles per placement (the demo and BENCHMARKS.md run the paper's 10) keep the test
-    // short; the figures below are stable well inside their bounds at 5 (measured at 10:
-    // precision 2.4 mm at 7.5 m, segment inaccuracy 5.3 mm).
+    // short. Bounds just above the figures measured at 5 cycles (precision 2.72 mm at 7.5 m,
+    // segment inaccuracy 2.80 mm of the pair fixes and 6.36 mm of the merged-LED fits, worst
+    // mean fix 48.4 mm off the truth with the calibration error; the paper's goals are 5, 10
+    // and 80 mm).
     let config = ExperimentConfig {
         cycles: 5,
         ..Default::default()
@@ -27,25 +29,30 @@ fn paper_experiment_meets_the_goals() {
     let e = evaluate(&config, |_, _| {}).unwrap();
     assert_eq!(e.failed_fixes, 0, "{e:#?}");
     assert!(
-        e.precision_mm_at_7_5m < 5.0,
+        e.precision_mm_at_7_5m < 2.9,
         "precision at 7.5 m {} mm",
         e.precision_mm_at_7_5m
     );
     assert!(
-        e.segment_inaccuracy_mm < 10.0,
+        e.segment_inaccuracy_mm < 3.0,
         "segment inaccuracy {} mm",
         e.segment_inaccuracy_mm
     );
-    // The overlapping placement needed the one-LED-at-a-time frames, and got its fixes (with
-    // the marker board in the loop the one-hot frames serve merged LEDs; see
-    // `source::measure`).
+    assert!(
+        e.merged_segment_inaccuracy_mm < 6.8,
+        "merged-fit segment inaccuracy {} mm",
+        e.merged_segment_inaccuracy_mm
+    );
+    // Every set gave its fix from the on/off pair alone: the overlapping placement (all three
+    // LEDs on one left pixel) and the 8 m one (two LEDs merged in the right image) by the
+    // merged-LED fit, none from the one-LED-at-a-time frames.
     let overlap = e.placements.iter().find(|r| r.placement.overlap).unwrap();
-    assert_eq!(overlap.sequential, overlap.fixes);
-    assert_eq!(overlap.fixes, 5);
+    assert_eq!(overlap.merged, 5);
+    assert!(e.placements.iter().all(|r| r.sequential == 0), "{e:#?}");
     // With the calibration error (0.01 deg of relative rotation, 0.3 px of principal point)
     // the mean fix is off by a few centimetres at 7.5 m: stereo depth error grows with range^2.
     assert!(
-        e.max_accuracy_mm < 80.0,
+        e.max_accuracy_mm < 50.0,
         "accuracy {} mm",
         e.max_accuracy_mm
     );
@@ -119,9 +126,10 @@ fn merged_leds_are_fixed_from_the_single_set_and_the_sequential_frames_agree() {
         )
         .unwrap();
     assert_eq!(single.mode, FixMode::Merged);
-    // With the marker board in the loop the lander takes the one-hot frames instead.
+    // The lander's measurement with the marker board in the loop takes the same fit and
+    // needs no one-hot frames.
     let m = sim.measure(&mut loc, 3).unwrap();
-    assert_eq!(m.mode, FixMode::Sequential);
+    assert_eq!(m.mode, FixMode::Merged);
     // The one-hot frames, the cross-check, give the same LEDs within millimetres.
     let e = error_mm(single.fix.position_in_left_m, &truth[1]);
     assert!(e < 5.0, "merged fit off by {e} mm");

@@ -29,24 +29,31 @@ fn traverse_reaches_the_site_recordings_are_deterministic_and_replay_identically
     .unwrap();
     // The figures that matter: it got there, never touched a rock, stayed on the path, and the
     // lander's fixes were as good as its calibration allows (lander evaluate: up to 48 mm).
+    // Bounds just above the measured figures (arrived 0.015 m from the site, clearance
+    // 0.404 m, cross-track 0.070 m, 81 fixes in the 40 s at 24.8 mm RMS, most of them
+    // merged-LED fits while the rover drives toward the lander).
     assert!(r.arrived, "{r:?}");
     assert!(
-        r.final_distance_to_goal_m < 0.1,
+        r.final_distance_to_goal_m < 0.03,
         "{}",
         r.final_distance_to_goal_m
     );
     assert!(
-        r.min_hazard_clearance_m > 0.2,
+        r.min_hazard_clearance_m > 0.39,
         "came within {} m of a rock",
         r.min_hazard_clearance_m
     );
-    assert!(
-        r.max_cross_track_m < scenario.off_track_margin_m,
-        "{}",
+    assert!(r.max_cross_track_m < 0.08, "{}", r.max_cross_track_m);
+    eprintln!(
+        "{} fixes, {} mm RMS, {} m from the site, clearance {} m, cross-track {} m",
+        r.fixes,
+        r.fix_error_rms_mm,
+        r.final_distance_to_goal_m,
+        r.min_hazard_clearance_m,
         r.max_cross_track_m
     );
-    assert!(r.fixes >= 70, "{} fixes", r.fixes);
-    assert!(r.fix_error_rms_mm < 50.0, "{} mm", r.fix_error_rms_mm);
+    assert!(r.fixes >= 78, "{} fixes", r.fixes);
+    assert!(r.fix_error_rms_mm < 26.5, "{} mm", r.fix_error_rms_mm);
     assert_eq!(r.safe_mode_entries, 0);
     assert!(plan.plan.waypoints.len() >= 3);
 

@@ -117,6 +117,9 @@ pub struct Evaluation {
     /// Largest per-placement segment-length inaccuracy over the fixes that triangulated every
     /// LED on its own, mm.
     pub segment_inaccuracy_mm: f64,
+    /// Largest per-placement segment-length inaccuracy of the merged-LED fits that measured
+    /// the spacing (seven-parameter fit), mm; 0 when there were none.
+    pub merged_segment_inaccuracy_mm: f64,
     /// Largest per-placement true position error, mm.
     pub max_accuracy_mm: f64,
     /// Fixes per second of the localizer (detection and fit, both cameras, one core;
@@ -290,6 +293,11 @@ pub fn evaluate(
         segment_inaccuracy_mm: results
             .iter()
             .flat_map(|r| r.segment_error_mm)
+            .filter(|e| e.is_finite())
+            .fold(0.0, f64::max),
+        merged_segment_inaccuracy_mm: results
+            .iter()
+            .flat_map(|r| r.merged_segment_error_mm)
             .filter(|e| e.is_finite())
             .fold(0.0, f64::max),
         max_accuracy_mm: results.iter().map(|r| r.accuracy_mm).fold(0.0, f64::max),

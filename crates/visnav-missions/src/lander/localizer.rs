@@ -26,11 +26,6 @@ pub enum FixMode {
     Sequential,
 }
 
-/// How much worse (chi^2) the second-best assignment of LEDs to merged blobs must fit than
-/// the best for the merged-LED fit to count as a fix (the 99.9 % point of chi^2 with two
-/// degrees of freedom is 13.8).
-const MERGED_AMBIGUITY_MARGIN: f64 = 25.0;
-
 /// Blobs per image of a set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct BlobCounts {
@@ -46,8 +41,7 @@ pub struct BlobCounts {
 pub enum MergedLeds {
     /// Fit the line's pose to the blobs of both images ([`FixMode::Merged`]).
     Fit,
-    /// Refuse the set (a source that can light the LEDs one at a time does better with its
-    /// one-hot frames: see `source::measure`).
+    /// Refuse the set: the caller takes one-hot frames instead (a cross-check of the fit).
     Refuse,
 }
 
@@ -116,6 +110,14 @@ impl LanderLocalizer {
             left: observations(self.left.last()).len(),
             right: observations(self.right.last()).len(),
         }
+    }
+
+    /// The blobs of the last set as the merged-LED fit sees them: `[left, right]`.
+    pub fn last_observations(&self) -> [Vec<SpotObservation>; 2] {
+        [
+            observations(self.left.last()),
+            observations(self.right.last()),
+        ]
     }
 
     /// Stereo candidates (triangulated left/right pairings) of the last fix.
@@ -191,19 +193,6 @@ impl LanderLocalizer {
         let left = observations(self.left.last());
         let right = observations(self.right.last());
         match self.merged.fit(&left, &right) {
-            // Two assignments that fit about as well are a guess, not a fix: the caller falls
-            // back to the one-hot frames where it can.
-            Ok(m)
-                if m.runner_up_cost
-                    .is_some_and(|u| u - m.cost < MERGED_AMBIGUITY_MARGIN) =>
-            {
-                bail!(
-                    "LEDs merged in an image and two assignments of them fit alike (cost {:.1} \
-                     against {:.1})",
-                    m.cost,
-                    m.runner_up_cost.unwrap_or(f64::NAN)
-                )
-            }
             Ok(m) => Ok(SetFix {
                 fix: m.fix,
                 mode: FixMode::Merged,
@@ -252,31 +241,47 @@ impl LanderLocalizer {
 /// The blobs of one image as observations for the merged-LED fit: every blob that was not
 /// split from a merged region, and every merged region (split or not) as one blob.
 fn observations(d: &Detections) -> Vec<SpotObservation> {
-    // The detector's centroid noise (0.03 px RMS on the lander's sweep) with a margin, and
-    // the bias a neighbour's tails leave in a crowded window (up to about 0.3 px).
-    let sigma = |crowded: bool| if crowded { 0.25 } else { 0.05 };
     let radius = |b: &visnav_detect::led::BoundingBox| {
         0.5 * f64::from(b.width).hypot(f64::from(b.height)) + 1.0
     };
-    d.blobs
+    let mut out: Vec<SpotObservation> = d
+        .blobs
         .iter()
         .filter(|b| b.split_from.is_none())
         .map(|b| SpotObservation {
             centroid_px: b.centroid_px,
             signal: b.sum as f64,
             moments_px2: b.moments_px2,
-            sigma_px: sigma(b.crowded),
+            sigma_px: 0.0,
             radius_px: radius(&b.bbox),
         })
         .chain(d.merged.iter().map(|m| SpotObservation {
             centroid_px: m.centroid_px,
             signal: m.sum as f64,
             moments_px2: m.moments_px2,
-            sigma_px: sigma(m.crowded),
+            sigma_px: 0.0,
             radius_px: radius(&m.bbox),
         }))
-        .collect()
+        .collect();
+    // The detector's centroid noise (0.03 px RMS on the lander's sweep) with a margin; a
+    // blob with another within NEAR_PX has that one's tails in its window, below the
+    // threshold and so not flagged crowded, which pulls it by up to a third of a pixel.
+    let centres: Vec<[f64; 2]> = out.iter().map(|o| o.centroid_px).collect();
+    for (i, o) in out.iter_mut().enumerate() {
+        let nearest = centres
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != i)
+            .map(|(_, c)| (c[0] - o.centroid_px[0]).hypot(c[1] - o.centroid_px[1]))
+            .fold(f64::INFINITY, f64::min);
+        o.sigma_px = if nearest < NEAR_PX { 0.15 } else { 0.05 };
+    }
+    out
 }
+
+/// Centroids closer than this (pixels) disturb each other's windows (margin 2 px each side
+/// plus the spots' tails).
+const NEAR_PX: f64 = 9.0;
 
 /// A detected LED's centroid as a point.
 fn blob_px(b: &visnav_detect::led::LedBlob) -> Point2<f64> {

@@ -67,6 +67,17 @@ pub enum ConstellationError {
         /// Hypotheses refined.
         hypotheses: usize,
     },
+    /// Two assignments of the LEDs to merged blobs with different poses fit almost alike.
+    #[error(
+        "two assignments of the LEDs to the blobs fit alike (chi^2 {best_chi2:.1} and \
+         {runner_up_chi2:.1}): no fix rather than a guess"
+    )]
+    AmbiguousAssignment {
+        /// chi^2 of the best.
+        best_chi2: f64,
+        /// chi^2 of the runner-up.
+        runner_up_chi2: f64,
+    },
     /// A fit whose geometry does not determine the answer.
     #[error("degenerate fit: {why}")]
     Degenerate {

@@ -28,14 +28,15 @@
 //! **Which LED is in which blob.** Every assignment of the three LEDs to the blobs of each
 //! image is a hypothesis: each LED in one blob or unseen in that image, each blob explained
 //! by at least one LED or left out as stray (a glint that changed between the on and the off
-//! frame, a reflection). A left-out blob or an unseen LED costs `omission_penalty` (the 99 %
-//! point of chi^2 with two degrees of freedom, 9.21: a real LED's blob costs about 2 when it
-//! is explained, a glint far more), so the fit prefers explaining every blob, yet drops one
-//! that no pose can explain. For each hypothesis a seed comes from triangulating each LED's
-//! blobs (a merged blob's centroid stands in for each of its LEDs) and the line through the
-//! points; the seeds with the lowest reprojection cost are refined by Levenberg-Marquardt on
-//! the whitened pixel residuals through both distorted cameras, and the hypothesis of least
-//! total cost wins.
+//! frame, a reflection). Hypotheses are tried by the number of such omissions, fewest first,
+//! and the first level with a fit inside the noise gate wins: every blob is explained when
+//! it can be, and one that no pose can explain is dropped. For each hypothesis a seed comes
+//! from triangulating each LED's blobs (a merged blob's centroid stands in for each of its
+//! LEDs) and the line through the points; after a few iterations the seeds with the lowest
+//! cost are refined by Levenberg-Marquardt on the whitened residuals through both distorted
+//! cameras. A blob must hold only LEDs that project inside it. When the next hypothesis with
+//! a different pose fits almost as well (`ambiguity_margin`), the set is refused: a guess is
+//! worse than no fix.
 //!
 //! **Segment lengths.** The fix is the five-parameter fit above, which imposes the
 //! constellation's geometry. The LED positions and segment lengths it reports are measured:
@@ -73,8 +74,9 @@ pub struct MergedFitConfig {
     /// Relative standard deviation of an LED's signal estimate (sets the uncertainty of a
     /// merged blob's shares).
     pub brightness_sigma: f64,
-    /// Cost of a blob left unexplained or an LED unseen in one image (chi^2 units).
-    pub omission_penalty: f64,
+    /// How much worse (chi^2) the next hypothesis with a different pose must fit than the
+    /// best for the fit to be a fix rather than a guess.
+    pub ambiguity_margin: f64,
     /// Most omissions (stray blobs plus unseen LEDs, both images) a hypothesis may have.
     pub max_omissions: usize,
     /// Blobs per image considered, brightest first.
@@ -95,7 +97,7 @@ impl Default for MergedFitConfig {
     fn default() -> Self {
         Self {
             brightness_sigma: 0.03,
-            omission_penalty: 30.0,
+            ambiguity_margin: 6.0,
             max_omissions: 2,
             max_observations: 4,
             refine_best: 6,
@@ -114,8 +116,8 @@ impl MergedFitConfig {
         if !(self.brightness_sigma.is_finite() && self.brightness_sigma >= 0.0) {
             return bad("brightness_sigma", "must be finite and non-negative");
         }
-        if !(self.omission_penalty.is_finite() && self.omission_penalty >= 0.0) {
-            return bad("omission_penalty", "must be finite and non-negative");
+        if !(self.ambiguity_margin.is_finite() && self.ambiguity_margin >= 0.0) {
+            return bad("ambiguity_margin", "must be finite and non-negative");
         }
         if !(1..=6).contains(&self.max_observations) {
             return bad("max_observations", "must be in 1..=6");
@@ -157,9 +159,9 @@ pub struct MergedLineFix {
     pub normalized_rms: f64,
     /// Blobs left out as stray plus LEDs unseen, both images.
     pub omissions: usize,
-    /// Total cost of the best hypothesis (chi^2 plus omission penalties).
+    /// chi^2 of the best hypothesis.
     pub cost: f64,
-    /// Total cost of the next-best hypothesis, if any was refined.
+    /// chi^2 of the next hypothesis with a different pose at the same omission level, if any.
     pub runner_up_cost: Option<f64>,
 }
 
@@ -276,6 +278,20 @@ impl Model<'_> {
     }
 }
 
+/// The best fit of one omission level.
+struct LevelFit<'a> {
+    model: Model<'a>,
+    state: LineState,
+    normal: Normal,
+    normalized_rms: f64,
+    runner_up_chi2: Option<f64>,
+    level: usize,
+}
+
+/// A fit whose whitened residual RMS is at most this explains its blobs as the noise
+/// model says: the search stops there.
+const CLEAN_RMS: f64 = 1.5;
+
 /// Fits the line constellation to the blobs of both cameras; see the [module docs](self).
 #[derive(Debug, Clone)]
 pub struct MergedLineFitter {
@@ -375,101 +391,148 @@ impl MergedLineFitter {
                 why: "more blobs than the hypothesis tables hold",
             });
         };
-        // Hypotheses by omission level: a level's hypotheses all cost at least its penalty,
-        // so the search stops at the first level whose best fit beats the next level's floor.
-        let mut best: Option<(f64, Model<'_>, LineState, Normal, usize)> = None;
-        let mut runner_up: Option<f64> = None;
+        // Hypotheses by omission level, fewest first. The first level with a fit inside the
+        // noise gate wins, unless that fit is mediocre and leaving one more blob out halves
+        // its residual (a glint that a wrong assignment explained). Comparing raw costs
+        // across levels would let a hypothesis that drops an awkward blob beat the true one
+        // whenever the calibration's own error leaves a few tenths of a pixel on every blob.
         let mut refined = 0usize;
+        let mut misfit: Option<f64> = None;
+        let mut chosen: Option<LevelFit<'_>> = None;
         for level in 0..=cfg.max_omissions {
-            let floor = cfg.omission_penalty * level as f64;
-            if best.as_ref().is_some_and(|b| b.0 <= floor) {
-                break;
+            let Some(fit) = self.best_at_level(blobs, hl, hr, level, &mut refined) else {
+                continue;
+            };
+            if fit.normalized_rms > cfg.max_normalized_rms {
+                misfit =
+                    Some(misfit.map_or(fit.normalized_rms, |m: f64| m.min(fit.normalized_rms)));
+                continue;
             }
-            let mut scored: Vec<(f64, Model<'_>, LineState)> = Vec::new();
-            for (al, ol) in hl {
-                for (ar, or) in hr {
-                    if ol + or != level {
-                        continue;
+            match &chosen {
+                None => {
+                    let clean = fit.normalized_rms <= CLEAN_RMS;
+                    chosen = Some(fit);
+                    if clean {
+                        break;
                     }
-                    // Every LED seen at least once; enough measurements for five parameters
-                    // with one to spare.
-                    if (0..3).any(|i| al[i].is_none() && ar[i].is_none()) {
-                        continue;
-                    }
-                    let mut model = Model {
-                        blobs,
-                        assignment: [*al, *ar],
-                        shares: [[1.0; 3]; 2],
-                        spot: [None; 2],
-                    };
-                    if 2 * (model.explained(0) + model.explained(1)) < 6 {
-                        continue;
-                    }
-                    model.shares = self.shares(&model);
-                    let (sl, sr) = (model.single_spot(0), model.single_spot(1));
-                    model.spot = [sl.or(sr), sr.or(sl)];
-                    let Some(seed) = self.seed(&model) else {
-                        continue;
-                    };
-                    // A few iterations from the seed: a merged blob's centroid stands in for
-                    // each of its LEDs there, which is pixels off, so seeds are compared after
-                    // the fit has pulled them together.
-                    let Some((state, n)) = self.refine(&model, seed, Freedom::Pose, 4) else {
-                        continue;
-                    };
-                    scored.push((n.chi2 + floor, model, state));
                 }
-            }
-            scored.sort_by(|a, b| a.0.total_cmp(&b.0));
-            for (_, model, start) in scored.into_iter().take(cfg.refine_best) {
-                let Some((state, n)) = self.refine(&model, start, Freedom::Pose, 30) else {
-                    continue;
-                };
-                refined += 1;
-                // A blob holds only LEDs that project inside it.
-                if n.outside > 0 {
-                    continue;
-                }
-                let cost = n.chi2 + floor;
-                match &best {
-                    Some((c, ..)) if cost >= *c => {
-                        if runner_up.is_none_or(|u| cost < u) {
-                            runner_up = Some(cost);
-                        }
+                Some(previous) => {
+                    if fit.normalized_rms < 0.5 * previous.normalized_rms {
+                        chosen = Some(fit);
                     }
-                    _ => {
-                        if let Some((c, ..)) = &best {
-                            runner_up = Some(*c);
-                        }
-                        best = Some((cost, model, state, n, level));
-                    }
+                    break;
                 }
             }
         }
-        let Some((cost, model, state, n, omissions)) = best else {
-            return Err(ConstellationError::TooFewPoints {
-                found: left.len().min(right.len()),
-                needed: 3,
+        let Some(fit) = chosen else {
+            return Err(match misfit {
+                Some(normalized_rms) => ConstellationError::ModelMisfit {
+                    normalized_rms,
+                    max: cfg.max_normalized_rms,
+                    hypotheses: refined,
+                },
+                None => ConstellationError::TooFewPoints {
+                    found: left.len().min(right.len()),
+                    needed: 3,
+                },
             });
         };
-        let normalized_rms = (n.chi2 / n.residuals.max(1) as f64).sqrt();
-        if normalized_rms > cfg.max_normalized_rms {
-            return Err(ConstellationError::ModelMisfit {
-                normalized_rms,
-                max: cfg.max_normalized_rms,
-                hypotheses: refined,
+        if let Some(r) = fit.runner_up_chi2
+            && r - fit.normal.chi2 < cfg.ambiguity_margin
+        {
+            return Err(ConstellationError::AmbiguousAssignment {
+                best_chi2: fit.normal.chi2,
+                runner_up_chi2: r,
             });
         }
         self.finish(
-            &model,
-            state,
-            &n,
+            &fit.model,
+            fit.state,
+            &fit.normal,
             refined,
-            normalized_rms,
-            omissions,
-            cost,
-            runner_up,
+            fit.normalized_rms,
+            fit.level,
+            fit.normal.chi2,
+            fit.runner_up_chi2,
         )
+    }
+
+    /// The best refined hypothesis with `level` omissions, and the chi^2 of the next one with
+    /// a different pose (two that differ only in how a merged blob's LEDs are named give the
+    /// same line).
+    fn best_at_level<'a>(
+        &self,
+        blobs: [&'a [SpotObservation]; 2],
+        hl: &[(Assignment, usize)],
+        hr: &[(Assignment, usize)],
+        level: usize,
+        refined: &mut usize,
+    ) -> Option<LevelFit<'a>> {
+        let cfg = &self.config;
+        let mut scored: Vec<(f64, Model<'a>, LineState)> = Vec::new();
+        for (al, ol) in hl {
+            for (ar, or) in hr {
+                if ol + or != level {
+                    continue;
+                }
+                // Every LED seen at least once; enough measurements for five parameters with
+                // one to spare.
+                if (0..3).any(|i| al[i].is_none() && ar[i].is_none()) {
+                    continue;
+                }
+                let mut model = Model {
+                    blobs,
+                    assignment: [*al, *ar],
+                    shares: [[1.0; 3]; 2],
+                    spot: [None; 2],
+                };
+                if 2 * (model.explained(0) + model.explained(1)) < 6 {
+                    continue;
+                }
+                model.shares = self.shares(&model);
+                let (sl, sr) = (model.single_spot(0), model.single_spot(1));
+                model.spot = [sl.or(sr), sr.or(sl)];
+                let Some(seed) = self.seed(&model) else {
+                    continue;
+                };
+                // A few iterations from the seed: a merged blob's centroid stands in for each
+                // of its LEDs there, which is pixels off, so seeds are compared after the fit
+                // has pulled them together.
+                let Some((state, n)) = self.refine(&model, seed, Freedom::Pose, 4) else {
+                    continue;
+                };
+                scored.push((n.chi2, model, state));
+            }
+        }
+        scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut fits: Vec<(Model<'a>, LineState, Normal)> = Vec::new();
+        for (_, model, start) in scored.into_iter().take(cfg.refine_best) {
+            let Some((state, n)) = self.refine(&model, start, Freedom::Pose, 30) else {
+                continue;
+            };
+            *refined += 1;
+            // A blob holds only LEDs that project inside it.
+            if n.outside == 0 {
+                fits.push((model, state, n));
+            }
+        }
+        fits.sort_by(|a, b| a.2.chi2.total_cmp(&b.2.chi2));
+        let mut fits = fits.into_iter();
+        let (model, state, normal) = fits.next()?;
+        let runner_up_chi2 = fits
+            .find(|(_, other, _)| {
+                (other.p - state.p).norm() > 1e-3 || other.o.dot(&state.o) < 0.9999
+            })
+            .map(|(_, _, other)| other.chi2);
+        let normalized_rms = (normal.chi2 / normal.residuals.max(1) as f64).sqrt();
+        Some(LevelFit {
+            model,
+            state,
+            normal,
+            normalized_rms,
+            runner_up_chi2,
+            level,
+        })
     }
 
     /// The fix of the chosen hypothesis: covariance from the five-parameter fit, LEDs and

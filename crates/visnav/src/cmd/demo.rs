@@ -55,7 +55,16 @@ fn lander() -> Result<(Map<String, Value>, visnav_missions::lander::Evaluation)>
         "max_position_error_mm".into(),
         json!(round2(e.max_accuracy_mm)),
     );
+    m.insert(
+        "merged_segment_inaccuracy_mm".into(),
+        json!(round2(e.merged_segment_inaccuracy_mm)),
+    );
     m.insert("failed_fixes".into(), json!(e.failed_fixes));
+    let count = |f: &dyn Fn(&visnav_missions::lander::PlacementResult) -> usize| {
+        e.placements.iter().map(f).sum::<usize>()
+    };
+    m.insert("merged_led_fixes".into(), json!(count(&|r| r.merged)));
+    m.insert("one_hot_fallbacks".into(), json!(count(&|r| r.sequential)));
     m.insert(
         "fixes".into(),
         json!(e.cycles * e.placements.len() - e.failed_fixes),

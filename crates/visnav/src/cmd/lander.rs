@@ -53,7 +53,7 @@ pub enum Command {
 /// Prints the table of an evaluation.
 pub fn print_table(e: &Evaluation) {
     println!(
-        "{:>7} {:>6} {:>6} {:>6} {:>5} {:>13} {:>12} {:>15} {:>12} {:>12}",
+        "{:>7} {:>6} {:>6} {:>6} {:>5} {:>13} {:>12} {:>15} {:>15} {:>12} {:>12}",
         "range_m",
         "fixes",
         "failed",
@@ -62,12 +62,13 @@ pub fn print_table(e: &Evaluation) {
         "precision_mm",
         "heading_deg",
         "segment_err_mm",
+        "merged_seg_mm",
         "accuracy_mm",
         "head_err_deg"
     );
     for r in &e.placements {
         println!(
-            "{:>7.2} {:>6} {:>6} {:>6} {:>5} {:>13.2} {:>12.3} {:>7.2}/{:<7.2} {:>12.1} {:>12.2}",
+            "{:>7.2} {:>6} {:>6} {:>6} {:>5} {:>13.2} {:>12.3} {:>7.2}/{:<7.2} {:>7.2}/{:<7.2} {:>12.1} {:>12.2}",
             r.placement.range_m,
             r.fixes,
             r.failed,
@@ -77,14 +78,17 @@ pub fn print_table(e: &Evaluation) {
             r.heading_precision_deg,
             r.segment_error_mm[0],
             r.segment_error_mm[1],
+            r.merged_segment_error_mm[0],
+            r.merged_segment_error_mm[1],
             r.accuracy_mm,
             r.heading_error_deg
         );
     }
     println!(
-        "precision at 7.5 m: {:.2} mm (paper 20 mm, goal 5 mm); segment inaccuracy: {:.2} mm (paper 40 mm, goal 10 mm); failed fixes: {} of {}; {:.0} fixes/s",
+        "precision at 7.5 m: {:.2} mm (paper 20 mm, goal 5 mm); segment inaccuracy: {:.2} mm (paper 40 mm, goal 10 mm), of the merged-LED fits {:.2} mm; failed fixes: {} of {}; {:.0} fixes/s",
         e.precision_mm_at_7_5m,
         e.segment_inaccuracy_mm,
+        e.merged_segment_inaccuracy_mm,
         e.failed_fixes,
         e.cycles * e.placements.len(),
         e.fixes_per_s

@@ -11,9 +11,9 @@
 //!   pseudo-terminal, and the rover is where the simulated vehicle's truth topic says: the
 //!   source subscribes to it, the node does not.
 //!
-//! [`measure`] is the lander's measurement on any of them: an on/off pair and, when LEDs merge
-//! in an image, the one-hot frames against the pair's dark frame where the source can light
-//! LEDs singly, else the model fit to both images' blobs.
+//! [`measure`] is the lander's measurement on any of them: an on/off pair (with LEDs merged in
+//! an image, the model fit to both images' blobs) and, only when that set cannot be solved
+//! and the source can light LEDs singly, the one-hot frames against the pair's dark frame.
 
 use super::localizer::{FixMode, LanderLocalizer, MergedLeds, SetFix};
 use anyhow::{Context, Result, anyhow};
@@ -88,20 +88,12 @@ pub fn measure(
         .capture([false; 3])?
         .ok_or_else(|| anyhow!("{}: no dark frame after the lit one", source.describe()))?;
     let start = Instant::now();
-    // Where the one-hot frames exist they are used for merged LEDs: on the traverse the
-    // merged-LED fit still gives wrong fixes now and then (issue 11 is open), the one-hot
-    // frames do not. Sources without them (image sets) get the merged-LED fit.
-    let merged = if source.lights_leds_singly() {
-        MergedLeds::Refuse
-    } else {
-        MergedLeds::Fit
-    };
     let pair = localizer.fix_set(
         &on[0].view(),
         &off[0].view(),
         &on[1].view(),
         &off[1].view(),
-        merged,
+        MergedLeds::Fit,
     );
     let mut localizer_time = start.elapsed();
     let pair_error = match pair {
