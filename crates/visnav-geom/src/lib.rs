@@ -50,7 +50,7 @@ pub mod undistort;
 pub use camera::{CameraModel, Distortion, Intrinsics};
 pub use error::GeomError;
 pub use euler::{EulerDecomposition, EulerZyx, euler_zyx_from_matrix};
-pub use project::{PoseProjection, Projection};
+pub use project::{PointProjection, PoseProjection, Projection};
 pub use rectify::{
     ParallelConfiguration, PixelRect, RectifyMap, RectifyOptions, StereoRectification,
     init_undistort_rectify_map, parallel_configuration, stereo_rectify,

@@ -26,6 +26,15 @@ pub struct Projection {
     pub d_pixel_d_intrinsics: IntrinsicsJacobian,
 }
 
+/// A projected point and `d(u, v) / d(X, Y, Z)` ([`CameraModel::project_with_point_jacobian`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointProjection {
+    /// The pixel `(u, v)`.
+    pub pixel: Point2<f64>,
+    /// `d(u, v) / d(X, Y, Z)` of the point in the camera frame.
+    pub d_pixel_d_point: Matrix2x3<f64>,
+}
+
 /// The distorted normalized point and the derivatives needed by projection and undistortion.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Distorted {
@@ -200,6 +209,28 @@ impl CameraModel {
     /// Pixel of a point in front of the camera, `None` when `z <= 0` or non-finite.
     pub fn project_checked(&self, point_in_camera: &Point3<f64>) -> Option<Point2<f64>> {
         self.project(point_in_camera).ok()
+    }
+
+    /// Pixel and its analytic Jacobian with respect to the point only: what a pose or
+    /// structure fit needs, without the 13 camera-parameter columns of
+    /// [`Self::project_with_jacobians`] (about a third of its cost).
+    pub fn project_with_point_jacobian(
+        &self,
+        point_in_camera: &Point3<f64>,
+    ) -> Result<PointProjection, GeomError> {
+        check_point(point_in_camera)?;
+        let k = &self.intrinsics;
+        let iz = 1.0 / point_in_camera.z;
+        let x = point_in_camera.x * iz;
+        let y = point_in_camera.y * iz;
+        let dist = self.distortion.distort_with_jacobian(x, y);
+        let pixel = k.pixel_from_normalized(dist.xd, dist.yd);
+        let d_pix_d_dist = Matrix2::new(k.fx, k.skew, 0.0, k.fy);
+        let d_norm_d_point = Matrix2x3::new(iz, 0.0, -x * iz, 0.0, iz, -y * iz);
+        Ok(PointProjection {
+            pixel,
+            d_pixel_d_point: d_pix_d_dist * dist.jac * d_norm_d_point,
+        })
     }
 
     /// Pixel and analytic Jacobians with respect to the point and the 13 camera parameters.

@@ -100,7 +100,7 @@ impl Default for MergedFitConfig {
             ambiguity_margin: 6.0,
             max_omissions: 2,
             max_observations: 4,
-            refine_best: 6,
+            refine_best: 3,
             max_normalized_rms: 6.0,
             moment_sigma_px2: 0.3,
             moment_sigma_rel: 0.05,
@@ -288,9 +288,16 @@ struct LevelFit<'a> {
     level: usize,
 }
 
-/// A fit whose whitened residual RMS is at most this explains its blobs as the noise
-/// model says: the search stops there.
-const CLEAN_RMS: f64 = 1.5;
+/// Seeds pre-refined per omission level, lowest seed cost first.
+const PRE_REFINED: usize = 8;
+
+/// Largest ray gap (pixels) between two single-LED blobs paired by a hypothesis seed.
+const MAX_SINGLE_GAP_PX: f64 = 3.0;
+
+/// A fit whose whitened residual RMS is at most this explains its blobs as well as the noise
+/// and a calibration's error allow (measured: 0.2-2.0 on the paper's experiment): the search
+/// stops there. A glint explained as an LED leaves 7 or more.
+const CLEAN_RMS: f64 = 2.5;
 
 /// Fits the line constellation to the blobs of both cameras; see the [module docs](self).
 #[derive(Debug, Clone)]
@@ -310,11 +317,11 @@ fn project(
 ) -> Option<(Vector2<f64>, SMatrix<f64, 2, 3>)> {
     let p = Point3::from(*x);
     if c == 0 {
-        let j = rig.left.project_with_jacobians(&p).ok()?;
+        let j = rig.left.project_with_point_jacobian(&p).ok()?;
         Some((j.pixel.coords, j.d_pixel_d_point))
     } else {
         let pr = rig.right_from_left * p;
-        let j = rig.right.project_with_jacobians(&pr).ok()?;
+        let j = rig.right.project_with_point_jacobian(&pr).ok()?;
         let r = rig.right_from_left.rotation.to_rotation_matrix();
         Some((j.pixel.coords, j.d_pixel_d_point * r.matrix()))
     }
@@ -495,13 +502,22 @@ impl MergedLineFitter {
                 let Some(seed) = self.seed(&model) else {
                     continue;
                 };
-                // A few iterations from the seed: a merged blob's centroid stands in for each
-                // of its LEDs there, which is pixels off, so seeds are compared after the fit
-                // has pulled them together.
-                let Some((state, n)) = self.refine(&model, seed, Freedom::Pose, 4) else {
+                let Some(n) = self.normal(&model, &seed, Freedom::Pose) else {
                     continue;
                 };
-                scored.push((n.chi2, model, state));
+                scored.push((n.chi2, model, seed));
+            }
+        }
+        // A few iterations from the best seeds: a merged blob's centroid stands in for each of
+        // its LEDs there, which is pixels off, so seeds are compared again after the fit has
+        // pulled them together.
+        scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+        scored.truncate(PRE_REFINED);
+        for entry in &mut scored {
+            if let Some((state, n)) = self.refine(&entry.1, entry.2, Freedom::Pose, 3) {
+                *entry = (n.chi2, entry.1.clone(), state);
+            } else {
+                entry.0 = f64::INFINITY;
             }
         }
         scored.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -663,9 +679,25 @@ impl MergedLineFitter {
                 .rig
                 .triangulate_midpoint(&Point2::from(pl), &Point2::from(pr))
                 .ok()?;
-            if t.range_a > 0.0 && t.point.z > 0.0 {
-                *point = Some(t.point);
+            if !(t.range_a > 0.0 && t.point.z > 0.0) {
+                continue;
             }
+            // Two blobs of one LED each must meet on an epipolar line: a ray gap of more than
+            // a few pixels rules the pairing out before any fitting (most wrong labellings
+            // end here). Merged blobs stand for a mean and may miss by their radius.
+            let gap_px = t.ray_gap_m * self.rig.left.intrinsics.fx / t.point.z;
+            let single = |c: usize, o: u8| model.members(c, usize::from(o)).count() == 1;
+            let limit = if single(0, l) && single(1, r) {
+                MAX_SINGLE_GAP_PX
+            } else {
+                MAX_SINGLE_GAP_PX
+                    + model.blobs[0].get(usize::from(l))?.radius_px
+                    + model.blobs[1].get(usize::from(r))?.radius_px
+            };
+            if gap_px > limit {
+                return None;
+            }
+            *point = Some(t.point);
         }
         match points {
             [Some(a), Some(b), Some(c)] => {
@@ -830,7 +862,7 @@ impl MergedLineFitter {
                     state = next;
                     n = m;
                     lambda = (lambda * 0.3).max(1e-9);
-                    if gain < 1e-9 * n.chi2.max(1e-12) || d.norm() < 1e-12 {
+                    if gain < 1e-6 * n.chi2.max(1e-6) || d.norm() < 1e-9 {
                         break;
                     }
                 }

@@ -68,7 +68,7 @@ pub fn print_table(e: &Evaluation) {
     );
     for r in &e.placements {
         println!(
-            "{:>7.2} {:>6} {:>6} {:>6} {:>5} {:>13.2} {:>12.3} {:>7.2}/{:<7.2} {:>7.2}/{:<7.2} {:>12.1} {:>12.2}",
+            "{:>7.2} {:>6} {:>6} {:>6} {:>5} {:>13.2} {:>12.3} {:>15} {:>15} {:>12.1} {:>12.2}",
             r.placement.range_m,
             r.fixes,
             r.failed,
@@ -76,10 +76,8 @@ pub fn print_table(e: &Evaluation) {
             r.sequential,
             r.precision_mm,
             r.heading_precision_deg,
-            r.segment_error_mm[0],
-            r.segment_error_mm[1],
-            r.merged_segment_error_mm[0],
-            r.merged_segment_error_mm[1],
+            segments(r.segment_error_mm),
+            segments(r.merged_segment_error_mm),
             r.accuracy_mm,
             r.heading_error_deg
         );
@@ -93,6 +91,15 @@ pub fn print_table(e: &Evaluation) {
         e.cycles * e.placements.len(),
         e.fixes_per_s
     );
+}
+
+/// Back-middle / middle-front errors, or `-` where none were measured.
+fn segments(mm: [f64; 2]) -> String {
+    if mm.iter().all(|v| v.is_finite()) {
+        format!("{:.2}/{:.2}", mm[0], mm[1])
+    } else {
+        "-".to_owned()
+    }
 }
 
 /// The SVG plot of an evaluation.
