@@ -394,7 +394,11 @@ proptest! {
             .map(|(b, n)| (b.x, b.y, b.width, b.height, n))
             .collect();
         prop_assert_eq!(got, expected);
-        prop_assert_eq!(d.regions_found as usize, found.blobs.len() + found.rejected.len());
+        // A region split into two spots is two blobs.
+        let unsplit = found.blobs.iter().filter(|b| b.split_from.is_none()).count();
+        let split = found.merged.iter().filter(|m| m.split).count();
+        prop_assert_eq!(d.regions_found as usize, unsplit + split + found.rejected.len());
+        prop_assert_eq!(found.blobs.len(), unsplit + 2 * split);
         let count_at = |level: u8| -> u64 {
             on.as_slice().iter().zip(off.as_slice())
                 .filter(|(a, b)| a.saturating_sub(**b) >= level).count() as u64
@@ -442,10 +446,16 @@ proptest! {
         prop_assert_eq!(r.is_err(), n == 0);
         let r = detector.detect_ir(&on.view());
         if let Ok(found) = r {
-            prop_assert!(found.blobs.len() + found.rejected.len() <= 3);
+            // Regions classified: the blobs not split from a region, the split regions (two
+            // blobs each) and the rejected ones.
+            let unsplit = found.blobs.iter().filter(|b| b.split_from.is_none()).count();
+            let split = found.merged.iter().filter(|m| m.split).count();
+            let classified = unsplit + split + found.rejected.len();
+            prop_assert!(classified <= 3);
+            prop_assert_eq!(found.blobs.len(), unsplit + 2 * split);
             prop_assert_eq!(
                 found.diagnostics.regions_found,
-                (found.blobs.len() + found.rejected.len()) as u32 + found.diagnostics.regions_dropped
+                classified as u32 + found.diagnostics.regions_dropped
             );
         } else {
             prop_assert_eq!(n, 0);
