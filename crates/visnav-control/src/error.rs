@@ -45,4 +45,24 @@ pub enum ControlError {
         /// The distance, millimetres.
         distance_mm: f64,
     },
+    /// A thruster mapping whose wrench matrix cannot command every axis independently.
+    #[error(
+        "thruster mapping has rank {rank} for {axes} axes: it cannot command them independently"
+    )]
+    RankDeficient {
+        /// The numerical rank of the normalised wrench matrix.
+        rank: usize,
+        /// The number of axes (rows) it should command.
+        axes: usize,
+    },
+    /// Inputs of mismatched sizes (a wrench of the wrong length, bounds per thruster).
+    #[error("{what}: expected {expected} values, got {got}")]
+    SizeMismatch {
+        /// Which input.
+        what: &'static str,
+        /// The length it must have.
+        expected: usize,
+        /// The length it has.
+        got: usize,
+    },
 }

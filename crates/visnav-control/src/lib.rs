@@ -5,6 +5,11 @@
 //! - [`ekf`]: the rover's pose on the ground from wheel odometry, corrected by external fixes
 //!   (the lander's LED fixes in the lander mission), as an extended Kalman filter.
 //! - [`guidance`]: pure pursuit of a path on the pose estimate, driving or turning on the spot.
+//! - [`pd`]: a PD loop on one axis with gains from a damping ratio and a saturation error and
+//!   a filtered pseudo-derivative (the AUDASS dock mission's three loops).
+//! - [`pwm`]: pulse-width modulation of on/off jet pairs, impulse-equivalent on-times.
+//! - [`thrusters`]: thruster mapping for any jet geometry: bound, normalise, minimum norm, box
+//!   constraints by bounded least squares; rank-deficient geometries refused.
 //! - [`path`]: a path of waypoints with an off-track margin; cross-track error and progress.
 //! - [`supervisor`]: the rover's safe mode: stop when fixes are stale or the rover leaves the
 //!   off-track margin, resume when both are good again.
@@ -17,6 +22,9 @@ pub mod ekf;
 mod error;
 pub mod guidance;
 pub mod path;
+pub mod pd;
+pub mod pwm;
 pub mod supervisor;
+pub mod thrusters;
 
 pub use error::ControlError;

@@ -56,4 +56,10 @@ pub enum SimError {
         /// What was missing (`"no frame"`, `"no left camera"`).
         missing: &'static str,
     },
+    /// A dock-only call (valve commands) on a simulation of another mission.
+    #[error("valve commands need the dock scenario, not {mission}")]
+    NotDock {
+        /// The mission being simulated.
+        mission: &'static str,
+    },
 }

@@ -21,7 +21,10 @@ use crate::render::{FrameTruth, Led, RenderConfig, Renderer, Scene, TexturedQuad
 use crate::rng::SimRng;
 use crate::sensor::SensorConfig;
 use crate::terrain::RegolithConfig;
-use crate::vehicles::chaser::{Chaser, ChaserParams, ChaserState};
+use crate::vehicles::chaser::{Chaser, ChaserParams, ChaserState, JET_COUNT};
+
+/// The dock mission's integration step, seconds.
+const DOCK_STEP_S: f64 = 0.001;
 use crate::vehicles::lander::{LedPlate, StereoHeadParams};
 use crate::vehicles::mast::MastParams;
 use crate::vehicles::rover::{GroundPose, Rover, RoverParams};
@@ -455,6 +458,8 @@ enum State {
     },
     Dock {
         chaser: Chaser,
+        /// Each valve's open time from the start of the next frame period, seconds.
+        valves_on_s: [f64; JET_COUNT],
     },
     Follow {
         leader: Rover,
@@ -565,7 +570,13 @@ impl Simulation {
                     name: "camera",
                     renderer: Renderer::new(m.camera.model()?, render_config(scenario.sensor))?,
                 }];
-                (rigs, State::Dock { chaser })
+                (
+                    rigs,
+                    State::Dock {
+                        chaser,
+                        valves_on_s: [0.0; JET_COUNT],
+                    },
+                )
             }
             Mission::Follow(m) => {
                 scene.ground = Some(ground_plane(&m.ground)?);
@@ -635,6 +646,38 @@ impl Simulation {
     /// The scenario being run.
     pub fn scenario(&self) -> &Scenario {
         &self.scenario
+    }
+
+    /// Dock only: the chaser (its state and the propellant it used); `None` for other missions.
+    pub fn chaser(&self) -> Option<&Chaser> {
+        match &self.state {
+            State::Dock { chaser, .. } => Some(chaser),
+            _ => None,
+        }
+    }
+
+    /// Dock only: opens each valve `k` of
+    /// [`ChaserParams::jets`](crate::vehicles::chaser::ChaserParams::jets) for `on_s[k]`
+    /// seconds from the start of the next [`Simulation::step`]'s period (clamped to it; the
+    /// valves' minimum pulse still applies). The command serves that one period: a period
+    /// without a command coasts with every jet off.
+    pub fn command_valves(&mut self, on_s: [f64; JET_COUNT]) -> Result<(), SimError> {
+        let State::Dock { valves_on_s, .. } = &mut self.state else {
+            return Err(SimError::NotDock {
+                mission: mission_name(&self.scenario.mission),
+            });
+        };
+        for (k, &on) in on_s.iter().enumerate() {
+            if !(on.is_finite() && on >= 0.0) {
+                return Err(SimError::InvalidParameter {
+                    field: "valve_on_s",
+                    value: on,
+                    why: "a valve's open time must be finite and >= 0",
+                });
+            }
+            valves_on_s[k] = on;
+        }
+        Ok(())
     }
 
     /// The scene as it is now (vehicles move its objects each step).
@@ -805,12 +848,19 @@ impl Simulation {
                 let (l, r) = (*speed - 0.5 * *turn * w, *speed + 0.5 * *turn * w);
                 rover.step(l, r, dt, &mut rng);
             }
-            State::Dock { chaser, .. } => {
-                // Coast: the controller lands with the dock mission.
-                let steps = 20;
-                for _ in 0..steps {
-                    chaser.step([false; 8], dt / f64::from(steps));
+            State::Dock {
+                chaser,
+                valves_on_s,
+            } => {
+                // Millisecond steps: the PWM's 10 ms slots and the valves' minimum pulse are
+                // resolved exactly. The command is used once: with no new one, the jets stay off.
+                let steps = (dt / DOCK_STEP_S).round().max(1.0) as u32;
+                let h = dt / f64::from(steps);
+                for k in 0..steps {
+                    let t = (f64::from(k) + 0.5) * h;
+                    chaser.step(valves_on_s.map(|on| t < on), h);
                 }
+                *valves_on_s = [0.0; JET_COUNT];
             }
             State::Follow {
                 leader,

@@ -177,3 +177,32 @@ fn illumination_changes_between_frames_when_asked() {
     // Tolerance: 8-bit rounding and clipping of the brightest rocks.
     assert!((ratio - 1.3).abs() < 0.02, "brightness ratio {ratio}");
 }
+
+#[test]
+fn dock_valve_commands_move_the_chaser_for_one_period_only() {
+    let mut s = Scenario::default_for("dock").unwrap();
+    s.frames = 3;
+    s.frame_rate_hz = 10.0;
+    let visnav_sim::scenario::Mission::Dock(m) = &mut s.mission else {
+        unreachable!()
+    };
+    m.start = Default::default();
+    let mut sim = visnav_sim::scenario::Simulation::new(&s).unwrap();
+    // Pairs 2 and 3 push +z together (no torque) for 50 ms of the first 100 ms period.
+    let mut on = [0.0; 8];
+    on[4] = 0.05;
+    on[6] = 0.05;
+    sim.command_valves(on).unwrap();
+    sim.step().unwrap().unwrap();
+    let c = sim.chaser().unwrap();
+    let v = 2.0 * 0.45 / 54.0 * 0.05;
+    assert!((c.state().vz_m_s - v).abs() < 1e-12, "{:?}", c.state());
+    assert_eq!((c.state().vx_m_s, c.state().yaw_rate), (0.0, 0.0));
+    assert!((c.total_valve_open_s() - 0.1).abs() < 1e-9);
+    // No new command: the jets stay off.
+    sim.step().unwrap().unwrap();
+    assert!((sim.chaser().unwrap().total_valve_open_s() - 0.1).abs() < 1e-9);
+    assert!(sim.command_valves([f64::NAN; 8]).is_err());
+    let lander = visnav_sim::scenario::Simulation::new(&Scenario::default_for("lander").unwrap());
+    assert!(lander.unwrap().command_valves([0.0; 8]).is_err());
+}
