@@ -18,6 +18,14 @@
 //! backward Euler on the actual interval between fixes, `r_k = (tau r_(k-1) + e_k - e_(k-1)) /
 //! (tau + dt)`. `tau` trades noise for lag; `tau = 0` is the raw difference.
 //!
+//! # Rate limit
+//! With [`PdConfig::max_rate`] the proportional term becomes a rate reference:
+//! `u = -kd (e' - r)`, `r = -clamp((kp / kd) e, -r_max, r_max)`. Inside the linear region this
+//! is the same loop (`-kd e' - kp e`); far from the set point the vehicle coasts at `r_max`
+//! instead of accelerating until the error is small, which bounds the velocity it must brake
+//! from, and so the propellant (the propellant of a rest-to-rest move is proportional to its
+//! peak speed).
+//!
 //! # Dead band
 //! An optional dead band `d` subtracts from the error's magnitude before the proportional
 //! term (`e -> sign(e) max(|e| - d, 0)`): inside it only the damping acts, so a chaser at rest
@@ -40,6 +48,8 @@ pub struct PdConfig {
     pub derivative_time_constant_s: f64,
     /// Dead band on the error (metres or radians; 0 for none).
     pub dead_band: f64,
+    /// Largest error rate the loop commands (m/s or rad/s), `None` for the plain PD.
+    pub max_rate: Option<f64>,
 }
 
 /// The gains of [`PdConfig`] (see the module docs).
@@ -86,6 +96,15 @@ impl PdConfig {
                     why: "must be finite and >= 0",
                 });
             }
+        }
+        if let Some(r) = self.max_rate
+            && !(r.is_finite() && r > 0.0)
+        {
+            return Err(ControlError::InvalidConfig {
+                field: "max_rate",
+                value: r,
+                why: "must be finite and > 0",
+            });
         }
         Ok(())
     }
@@ -148,6 +167,23 @@ impl PdLoop {
         self.rate = 0.0;
     }
 
+    /// The command for `error` with the rate estimated so far, without updating anything
+    /// (for control ticks between fixes, on a predicted error).
+    pub fn command_for(&self, error: f64) -> f64 {
+        let d = self.config.dead_band;
+        let e = error.signum() * (error.abs() - d).max(0.0);
+        let (kp, kd) = (self.gains.kp, self.gains.kd);
+        let u = match self.config.max_rate {
+            None => -(kp * e + kd * self.rate),
+            Some(r_max) => {
+                let reference = (-(kp / kd) * e).clamp(-r_max, r_max);
+                -kd * (self.rate - reference)
+            }
+        };
+        let m = self.config.max_output;
+        if u.is_finite() { u.clamp(-m, m) } else { 0.0 }
+    }
+
     /// The command for `error` (measurement minus set point), `dt_s` after the previous
     /// update (ignored on the first).
     pub fn update(&mut self, error: f64, dt_s: f64) -> Result<PdOutput, ControlError> {
@@ -168,12 +204,8 @@ impl PdLoop {
             self.rate = (tau * self.rate + error - last) / (tau + dt_s);
         }
         self.last_error = Some(error);
-        let d = self.config.dead_band;
-        let e = error.signum() * (error.abs() - d).max(0.0);
-        let u = -(self.gains.kp * e + self.gains.kd * self.rate);
-        let m = self.config.max_output;
         Ok(PdOutput {
-            command: u.clamp(-m, m),
+            command: self.command_for(error),
             error_rate: self.rate,
         })
     }
@@ -191,6 +223,7 @@ mod tests {
             damping_ratio: 0.7,
             derivative_time_constant_s: 0.0,
             dead_band: 0.0,
+            max_rate: None,
         }
     }
 
@@ -220,6 +253,39 @@ mod tests {
         let want = (-std::f64::consts::PI * 0.7 / (1.0f64 - 0.49).sqrt()).exp();
         assert!((overshoot - want).abs() < 0.003, "{overshoot} vs {want}");
         assert!(x.abs() < 1e-6);
+    }
+
+    #[test]
+    fn rate_limit_caps_the_approach_speed_and_keeps_the_linear_loop() {
+        let run = |max_rate| {
+            let mut pd = PdLoop::new(PdConfig { max_rate, ..axis() }).unwrap();
+            let (mut x, mut v, dt) = (0.24, 0.0f64, 0.001);
+            let mut peak = 0.0f64;
+            let mut impulse = 0.0;
+            pd.update(x, dt).unwrap();
+            for _ in 0..40_000 {
+                let u = pd.update(x, dt).unwrap().command;
+                v += u / 54.0 * dt;
+                x += v * dt;
+                peak = peak.max(v.abs());
+                impulse += u.abs() * dt;
+            }
+            (peak, impulse, x)
+        };
+        let (peak_pd, impulse_pd, _) = run(None);
+        let (peak, impulse, x) = run(Some(0.03));
+        assert!(peak <= 0.0301 && peak_pd > 0.04, "{peak} {peak_pd}");
+        assert!(impulse < 0.8 * impulse_pd, "{impulse} {impulse_pd}");
+        assert!(x.abs() < 1e-3, "{x}");
+        // Small errors: the same command as the plain PD.
+        let mut a = PdLoop::new(axis()).unwrap();
+        let mut b = PdLoop::new(PdConfig {
+            max_rate: Some(0.03),
+            ..axis()
+        })
+        .unwrap();
+        let (ua, ub) = (a.update(0.01, 0.1).unwrap(), b.update(0.01, 0.1).unwrap());
+        assert!((ua.command - ub.command).abs() < 1e-12);
     }
 
     #[test]

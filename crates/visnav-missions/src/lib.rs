@@ -5,6 +5,8 @@
 //!
 //! - [`lander`]: Micro-RoSA-2, a lander's stereo head localizes a micro-rover by its blinking
 //!   LEDs; ground control plans a traverse; the rover fuses fixes with odometry.
+//! - [`dock`]: AUDASS, a chaser on an air-bearing table regulates its pose relative to a
+//!   target from the target's three IR LEDs, with PD loops, thruster mapping and PWM of 8 jets.
 //! - [`common`]: what several missions share (health reports, report plots).
 //!
 //! No mission uses another, and nothing here depends on the command line
@@ -12,4 +14,5 @@
 #![deny(missing_docs)]
 
 pub mod common;
+pub mod dock;
 pub mod lander;

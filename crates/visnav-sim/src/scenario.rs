@@ -658,7 +658,8 @@ impl Simulation {
 
     /// Dock only: opens each valve `k` of
     /// [`ChaserParams::jets`](crate::vehicles::chaser::ChaserParams::jets) for `on_s[k]`
-    /// seconds from the start of the next [`Simulation::step`]'s period (clamped to it; the
+    /// seconds from the frame last handed out by [`Simulation::step`] (the next step moves
+    /// the chaser over that period before rendering; on-times are clamped to it and the
     /// valves' minimum pulse still applies). The command serves that one period: a period
     /// without a command coasts with every jet off.
     pub fn command_valves(&mut self, on_s: [f64; JET_COUNT]) -> Result<(), SimError> {
@@ -685,14 +686,21 @@ impl Simulation {
         &self.scene
     }
 
-    /// Renders the current frame and advances the vehicles by one frame period; `None` after
-    /// the last frame.
+    /// Moves the vehicles over the frame period since the previous frame (none before the
+    /// first), then renders this frame; `None` after the last frame.
     pub fn step(&mut self) -> Result<Option<SimFrame>, SimError> {
         if self.index >= self.scenario.frames {
             return Ok(None);
         }
         let dt = 1.0 / self.scenario.frame_rate_hz;
         let index = self.index;
+        // The vehicles move over the period between the previous frame and this one, after
+        // the previous frame was handed out: a command given in between (the dock's valves)
+        // applies from the frame it was computed from. The frames are the same as when each
+        // step moved the vehicles after rendering.
+        if index > 0 {
+            self.advance(index - 1, dt);
+        }
         let time_s = f64::from(index) * dt;
         // Place the scene's moving parts and the cameras for this frame.
         let (poses, vehicles) = self.pose_frame()?;
@@ -738,7 +746,6 @@ impl Simulation {
                 truth,
             });
         }
-        self.advance(dt);
         self.index += 1;
         Ok(Some(SimFrame {
             index,
@@ -838,8 +845,9 @@ impl Simulation {
         }
     }
 
-    fn advance(&mut self, dt: f64) {
-        let mut rng = SimRng::fork(self.scenario.seed, 0xA11CE + u64::from(self.index));
+    /// Moves the vehicles over the period after frame `index`.
+    fn advance(&mut self, index: u32, dt: f64) {
+        let mut rng = SimRng::fork(self.scenario.seed, 0xA11CE + u64::from(index));
         match &mut self.state {
             State::Lander {
                 rover, speed, turn, ..
@@ -871,7 +879,7 @@ impl Simulation {
                 let w = scenario.rover.track_width_m;
                 let (v, om) = (
                     scenario.leader_speed_m_s,
-                    scenario.leader_turn_rad_s * (f64::from(self.index) * 0.05).sin(),
+                    scenario.leader_turn_rad_s * (f64::from(index) * 0.05).sin(),
                 );
                 leader.step(v - 0.5 * om * w, v + 0.5 * om * w, dt, &mut rng);
                 // Scripted pursuit on the truth until the follower logic lands (issue 5/7).

@@ -181,18 +181,20 @@ fn illumination_changes_between_frames_when_asked() {
 #[test]
 fn dock_valve_commands_move_the_chaser_for_one_period_only() {
     let mut s = Scenario::default_for("dock").unwrap();
-    s.frames = 3;
+    s.frames = 4;
     s.frame_rate_hz = 10.0;
     let visnav_sim::scenario::Mission::Dock(m) = &mut s.mission else {
         unreachable!()
     };
     m.start = Default::default();
     let mut sim = visnav_sim::scenario::Simulation::new(&s).unwrap();
-    // Pairs 2 and 3 push +z together (no torque) for 50 ms of the first 100 ms period.
+    sim.step().unwrap().unwrap();
+    // Pairs 2 and 3 push +z together (no torque) for 50 ms of the 100 ms after frame 0.
     let mut on = [0.0; 8];
     on[4] = 0.05;
     on[6] = 0.05;
     sim.command_valves(on).unwrap();
+    assert_eq!(sim.chaser().unwrap().total_valve_open_s(), 0.0);
     sim.step().unwrap().unwrap();
     let c = sim.chaser().unwrap();
     let v = 2.0 * 0.45 / 54.0 * 0.05;
