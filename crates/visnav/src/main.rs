@@ -38,6 +38,9 @@ enum Command {
     /// Localize a marker constellation from images (stereo LED line).
     #[command(subcommand)]
     Localize(cmd::localize::Command),
+    /// The dock mission (AUDASS): `visnav dock fix` fixes three IR LEDs in images; `visnav
+    /// dock` runs the paper's closed-loop experiments on the simulator and writes the plots.
+    Dock(cmd::dock::Args),
     /// The lander mission: the Micro-RoSA-2 experiment on the simulator.
     #[command(subcommand)]
     Lander(cmd::lander::Command),
@@ -71,6 +74,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Marker(args) => cmd::marker::run(&args),
         Command::Stereo(command) => cmd::stereo::run(command),
         Command::Sim(command) => cmd::sim::run(command),
+        Command::Dock(args) => cmd::dock::run(&args),
         Command::Lander(command) => cmd::lander::run(command),
         Command::Localize(command) => cmd::localize::run(command),
         Command::Node(args) => cmd::node::run(&args),

@@ -7,13 +7,15 @@
 //! estimate with growing uncertainty when fixes are late, all jets off when they stop),
 //! [`simulated`] (the simulator as the chaser and its camera), [`nodes`] (vision sensor,
 //! controller and simulated vehicle on the runtime, [`topics`] their keys) and [`experiment`]
-//! (the paper's x and z regulation in closed loop, the paper's controller against ours).
+//! (the paper's x and z regulation in closed loop, the paper's controller against ours);
+//! [`accuracy`] measures the sensor on rendered 1280x1024 frames.
 //!
 //! Messages: the fix travels as a `PoseFix` (source `DockLeds`, the target in the camera
 //! frame, covariance of position and rotation vector) and the jet command as an
 //! `ActuatorCommand` with `Actuation::Jets` duty cycles that expire at the end of their
 //! control period, both kinds the bus already had for this mission.
 
+pub mod accuracy;
 pub mod controller;
 pub mod experiment;
 pub mod nodes;

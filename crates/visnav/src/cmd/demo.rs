@@ -211,6 +211,38 @@ struct Measured {
     rows: Vec<MissionRow>,
     evaluation: visnav_missions::lander::Evaluation,
     traverse: Traverse,
+    dock: visnav_missions::dock::DockReport,
+}
+
+/// The dock mission: the sensor's accuracy on 100 rendered 1280x1024 frames, then the two
+/// closed-loop experiments with ours and the paper's controller.
+fn dock() -> Result<(Map<String, Value>, visnav_missions::dock::DockReport)> {
+    eprintln!(
+        "dock: sensor accuracy on 100 frames; x and z regulation, ours and the paper's controller"
+    );
+    let a = visnav_missions::dock::accuracy::evaluate(100, 3)?;
+    let report = visnav_missions::dock::run_all(&visnav_missions::dock::RunConfig::default())?;
+    let mut m = Map::new();
+    m.insert(
+        "position_error_median_mm".into(),
+        json!(round3(a.position_median_mm)),
+    );
+    m.insert(
+        "position_error_p95_mm".into(),
+        json!(round3(a.position_p95_mm)),
+    );
+    m.insert(
+        "yaw_error_median_deg".into(),
+        json!((a.yaw_median_deg * 1e4).round() / 1e4),
+    );
+    m.insert(
+        "yaw_error_p95_deg".into(),
+        json!((a.yaw_p95_deg * 1e4).round() / 1e4),
+    );
+    m.insert("fix_failures".into(), json!(a.failures));
+    m.insert("fix_median_ms".into(), json!(round3(a.fix_median_ms)));
+    m.extend(super::dock::figures(&report));
+    Ok((m, report))
 }
 
 fn missions(args: &Args) -> Result<Measured> {
@@ -220,6 +252,7 @@ fn missions(args: &Args) -> Result<Measured> {
     } else {
         traverse(args.record.as_deref())?
     };
+    let (dock_figures, dock) = dock()?;
     let rows = vec![
         MissionRow {
             name: "lander",
@@ -233,8 +266,8 @@ fn missions(args: &Args) -> Result<Measured> {
         },
         MissionRow {
             name: "dock",
-            published: "2 mm, 0.2 deg at 5 Hz (AUDASS)",
-            measured: None,
+            published: "2 mm, 0.2 deg at 5 Hz; about 10 s to 1 cm (AUDASS)",
+            measured: Some(dock_figures),
         },
         MissionRow {
             name: "follow",
@@ -251,6 +284,7 @@ fn missions(args: &Args) -> Result<Measured> {
         rows,
         evaluation,
         traverse,
+        dock,
     })
 }
 
@@ -280,6 +314,7 @@ pub fn run(args: &Args) -> Result<()> {
             &measured.traverse.0,
             &measured.traverse.1,
             start,
+            &measured.dock,
         )?;
         eprintln!("report: {}", path.display());
     }

@@ -3,6 +3,7 @@
 pub mod camera;
 pub mod demo;
 pub mod detect;
+pub mod dock;
 pub mod lander;
 pub mod localize;
 pub mod marker;

@@ -194,6 +194,7 @@ pub fn write(
     traverse: &TraverseResult,
     terrain: &TerrainPlan,
     start: [f64; 3],
+    dock: &visnav_missions::dock::DockReport,
 ) -> Result<PathBuf> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let Frame {
@@ -225,6 +226,15 @@ pub fn write(
         let path = dir.join(name);
         std::fs::write(&path, svg).with_context(|| format!("writing {}", path.display()))?;
     }
+    super::dock::write_plots(dir, dock)?;
+    let mut dock_figures = String::new();
+    for (name, svg) in super::dock::plots(dock)? {
+        let _ = write!(
+            dock_figures,
+            "<figure>{svg}<figcaption>{}</figcaption></figure>",
+            html_escape(&name)
+        );
+    }
     let html = format!(
         r#"<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>VisNav demo report</title>
@@ -241,7 +251,10 @@ pub fn write(
 <figure>{errors}<figcaption>Each fix against the true position when the cameras took it.</figcaption></figure>
 <figure>{frame}<figcaption>The lander's left camera, LEDs on, rover at the start ({nblobs} LEDs detected, circled).</figcaption></figure>
 <pre>{traverse_json}</pre>
-<p>dock, follow, approach: not landed yet (no plots of tracking success or jet activity until they do).</p>
+<h2>Dock: the AUDASS closed-loop experiments</h2>
+<p>The chaser regulates x from 0.24 m to 0 and its distance from 0.855 m to 0.6 m on the three-LED fixes, with the paper's controller and ours (rate-limited PD, fixes at 10 Hz predicted between them, a PWM that carries what the minimum pulse leaves out), in the same simulation.</p>
+{dock_figures}
+<p>follow, approach: not landed yet (no plots of tracking success until they do).</p>
 </body></html>
 "#,
         table = html_escape(table),
