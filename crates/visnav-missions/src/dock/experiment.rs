@@ -7,7 +7,7 @@
 use super::controller::{ControllerConfig, Design, DockController};
 use super::nodes::{ChaserVehicleNode, DockControlNode, DockSensorNode, SimulatedCamera};
 use super::sensor::{ChaserPose, DockSensor, dock_detector_config};
-use super::simulated::{SimulatedDock, TraceSample};
+use super::simulated::{SharedDock, SimulatedDock, TraceSample};
 use anyhow::{Context, Result, anyhow};
 use serde::Serialize;
 use visnav_bus::node::Runtime;
@@ -147,17 +147,32 @@ pub fn scenario(experiment: Experiment, config: &RunConfig) -> Result<Scenario> 
     Ok(s)
 }
 
-/// Runs `experiment` with `design` in lockstep and measures it.
-pub fn run(experiment: Experiment, design: Design, config: &RunConfig) -> Result<RunResult> {
+/// The controller of `experiment` with `design`, for the chaser of the default dock
+/// scenario.
+pub fn controller(experiment: Experiment, design: Design) -> Result<DockController> {
+    let scenario = Scenario::default_for("dock").context("the dock scenario")?;
+    let Mission::Dock(m) = &scenario.mission else {
+        return Err(anyhow!("not a dock scenario"));
+    };
+    let (_, setpoint) = experiment.start_and_setpoint();
+    DockController::new(ControllerConfig::new(design, &m.chaser, setpoint))
+}
+
+/// The simulated side of `experiment`: the chaser (vehicle node) and its camera's vision
+/// sensor node, fixing at `design`'s rate; and the simulation they share.
+pub fn simulated_chaser(
+    experiment: Experiment,
+    design: Design,
+    config: &RunConfig,
+) -> Result<(ChaserVehicleNode, DockSensorNode, SharedDock)> {
     let scenario = scenario(experiment, config)?;
     let dock = SimulatedDock::new(&scenario)?;
     let Mission::Dock(m) = &scenario.mission else {
         return Err(anyhow!("not a dock scenario"));
     };
-    let (_, setpoint) = experiment.start_and_setpoint();
     let target = ThreeLedTarget::new(m.a_m, m.b_m)?;
-    let controller = DockController::new(ControllerConfig::new(design, &m.chaser, setpoint))?;
-    let fix_period_ns = (controller.config().fix_period_s * 1e9).round() as u64;
+    let (_, setpoint) = experiment.start_and_setpoint();
+    let fix_period_s = ControllerConfig::new(design, &m.chaser, setpoint).fix_period_s;
     let sensor = DockSensor::new(
         *dock.camera(),
         target,
@@ -165,17 +180,26 @@ pub fn run(experiment: Experiment, design: Design, config: &RunConfig) -> Result
         ThreeLedConfig::default(),
     )?;
     let dock = dock.shared();
+    let vehicle = ChaserVehicleNode::new(dock.clone());
+    let sensor = DockSensorNode::new(
+        Box::new(SimulatedCamera::new(dock.clone())),
+        sensor,
+        (fix_period_s * 1e9).round() as u64,
+    );
+    Ok((vehicle, sensor, dock))
+}
+
+/// Runs `experiment` with `design` in lockstep and measures it.
+pub fn run(experiment: Experiment, design: Design, config: &RunConfig) -> Result<RunResult> {
+    let (vehicle, sensor, dock) = simulated_chaser(experiment, design, config)?;
+    let (_, setpoint) = experiment.start_and_setpoint();
     let mut runtime = Runtime::new();
-    runtime.add(Box::new(ChaserVehicleNode::new(dock.clone())), None)?;
+    runtime.add(Box::new(vehicle), None)?;
+    runtime.add(Box::new(sensor), None)?;
     runtime.add(
-        Box::new(DockSensorNode::new(
-            Box::new(SimulatedCamera::new(dock.clone())),
-            sensor,
-            fix_period_ns,
-        )),
+        Box::new(DockControlNode::new(controller(experiment, design)?)),
         None,
     )?;
-    runtime.add(Box::new(DockControlNode::new(controller)), None)?;
     let end_ns = (config.duration_s * 1e9).round() as u64;
     let stats = runtime.run_lockstep(0, end_ns, |_, _, _| {})?;
     if stats.node_errors > 0 {

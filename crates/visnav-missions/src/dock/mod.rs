@@ -24,6 +24,9 @@ pub mod simulated;
 pub mod topics;
 
 pub use controller::{ControllerConfig, Design, DockController, JetCommand, Mode};
-pub use experiment::{DockReport, Experiment, RunConfig, RunFigures, RunResult, run, run_all};
+pub use experiment::{
+    DockReport, Experiment, RunConfig, RunFigures, RunResult, controller, run, run_all,
+    simulated_chaser,
+};
 pub use sensor::{ChaserPose, DockFix, DockSensor, dock_detector_config, pose_fix_message};
 pub use simulated::{SharedDock, SimulatedDock};

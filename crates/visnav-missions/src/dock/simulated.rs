@@ -87,8 +87,9 @@ impl SimulatedDock {
     }
 
     /// Applies `valves_on_s` over the period since the last frame, moves the chaser and
-    /// renders the next frame. `false` when the scenario has no more frames.
-    pub fn advance(&mut self, valves_on_s: [f64; JET_COUNT]) -> Result<bool> {
+    /// renders the next frame, stamped `now_ns` (the runtime's clock: simulated in lockstep,
+    /// the wall clock in real time). `false` when the scenario has no more frames.
+    pub fn advance(&mut self, now_ns: u64, valves_on_s: [f64; JET_COUNT]) -> Result<bool> {
         self.sim
             .command_valves(valves_on_s)
             .context("commanding the valves")?;
@@ -117,7 +118,7 @@ impl SimulatedDock {
             .ok_or_else(|| anyhow!("the dock simulation rendered no camera"))?
             .image;
         self.latest = Some(CapturedFrame {
-            time_ns: u64::from(frame.index) * self.period_ns,
+            time_ns: now_ns,
             image,
         });
         Ok(true)

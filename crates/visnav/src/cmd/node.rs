@@ -1,5 +1,7 @@
 //! `visnav node NAME`: one of the lander mission's nodes as its own process, over Zenoh (or
 //! alone, without the `zenoh` feature); the lander on the simulator, image sets or hardware.
+//! The dock mission's two nodes (`dock-sensor` with the simulated chaser, `dock-control`) talk
+//! over Zenoh's UDP unicast.
 
 use anyhow::{Context, Result, bail};
 use std::path::PathBuf;
@@ -27,6 +29,12 @@ pub enum Which {
     /// The rover: path following on fused fixes and odometry, safe mode; with its simulated
     /// vehicle (wheels, encoders, gyro) in the same process.
     Rover,
+    /// The dock mission's vision sensor, with the simulated chaser (its camera and jets) in
+    /// the same process: three-LED fixes at 10 Hz. Its --listen/--connect ports are UDP.
+    DockSensor,
+    /// The dock mission's controller: PD loops, thruster mapping, PWM; jets off when the
+    /// fixes stop. Its --listen/--connect ports are UDP.
+    DockControl,
 }
 
 impl Which {
@@ -36,6 +44,8 @@ impl Which {
             Which::Ground => "ground",
             Which::Lander => "lander",
             Which::Rover => "rover",
+            Which::DockSensor => "dock-sensor",
+            Which::DockControl => "dock-control",
         }
     }
 }
@@ -240,6 +250,24 @@ pub fn nodes(args: &Args, scenario: &TraverseScenario) -> Result<Vec<Box<dyn Nod
             Box::new(traverse::vehicle(scenario)?),
             Box::new(traverse::rover(scenario)?),
         ],
+        Which::DockSensor => {
+            use visnav_missions::dock::{Design, Experiment, RunConfig, simulated_chaser};
+            let config = RunConfig {
+                duration_s: args.duration.unwrap_or(3600.0).clamp(1.0, 86_400.0) + 1.0,
+                seed: 7,
+            };
+            let (vehicle, sensor, _) =
+                simulated_chaser(Experiment::XRegulation, Design::Ours, &config)?;
+            vec![Box::new(vehicle), Box::new(sensor)]
+        }
+        Which::DockControl => {
+            use visnav_missions::dock::nodes::DockControlNode;
+            use visnav_missions::dock::{Design, Experiment, controller};
+            vec![Box::new(DockControlNode::new(controller(
+                Experiment::XRegulation,
+                Design::Ours,
+            )?))]
+        }
     })
 }
 
@@ -247,13 +275,26 @@ pub fn nodes(args: &Args, scenario: &TraverseScenario) -> Result<Vec<Box<dyn Nod
 #[cfg(feature = "zenoh")]
 fn transport(args: &Args, id: NodeId) -> Result<Option<Box<dyn Transport>>> {
     use visnav_bus::transport::{Bus, BusConfig, ZenohTransport};
+    let dock = matches!(args.which, Which::DockSensor | Which::DockControl);
     let config = match (&args.router, args.listen, args.connect.is_empty()) {
         (Some(r), _, _) => BusConfig::client(r),
+        // The dock's two computers talked over UDP (AUDASS): Zenoh's UDP unicast on loopback.
+        (None, listen, _) if dock => {
+            let udp = |p: u16| format!("udp/127.0.0.1:{p}");
+            BusConfig {
+                mode: "peer",
+                listen: listen.map(udp).into_iter().collect(),
+                connect: args.connect.iter().map(|p| udp(*p)).collect(),
+                multicast_scouting: false,
+            }
+        }
         (None, None, true) => {
             let port = |w: Which| match w {
                 Which::Rover => WELL_KNOWN_PORT,
                 Which::Ground => WELL_KNOWN_PORT + 1,
                 Which::Lander => WELL_KNOWN_PORT + 2,
+                Which::DockSensor => WELL_KNOWN_PORT + 3,
+                Which::DockControl => WELL_KNOWN_PORT + 4,
             };
             let others: Vec<u16> = [Which::Rover, Which::Ground, Which::Lander]
                 .into_iter()

@@ -90,7 +90,7 @@ impl Node for ChaserVehicleNode {
                 let more = self
                     .dock
                     .borrow_mut()
-                    .advance(valves)
+                    .advance(now_ns, valves)
                     .map_err(|e| NodeError::new("chaser", format!("{e:#}")))?;
                 self.finished = !more;
                 Ok(())
