@@ -196,7 +196,9 @@ impl ThrusterMapping {
         for i in 0..axes {
             let s = w.row(i).amax();
             if s <= 0.0 {
-                return Err(ControlError::RankDeficient { rank: 0, axes });
+                // An axis no column acts on.
+                let rank = numerical_rank(&w);
+                return Err(ControlError::RankDeficient { rank, axes });
             }
             scale[i] = s;
         }

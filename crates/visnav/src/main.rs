@@ -44,7 +44,8 @@ enum Command {
     /// The lander mission: the Micro-RoSA-2 experiment on the simulator.
     #[command(subcommand)]
     Lander(cmd::lander::Command),
-    /// Run one of the lander mission's nodes (ground, lander, rover) as a process over Zenoh.
+    /// Run one of the missions' nodes (lander: ground, lander, rover; dock: dock-sensor,
+    /// dock-control) as a process over Zenoh.
     Node(cmd::node::Args),
     /// Feed a node recording (MCAP) back through its node and check it sends the same.
     Replay(cmd::replay::Args),

@@ -63,12 +63,20 @@ impl ChaserPose {
         }
     }
 
-    /// Variances of `(x, z, yaw)` from a fix's covariance of `(t_x, t_y, t_z, yaw)` (first
-    /// order: `p = -R_y(-beta) t`, `yaw = -beta`).
+    /// Variances of `(x, z, yaw)` from a fix's covariance of `(t_x, t_y, t_z, yaw)`.
     pub fn variances(fix: &ThreeLedFix) -> [f64; 3] {
-        let beta = fix.yaw_rad;
+        Self::variances_of(&fix.t_m, fix.yaw_rad, &fix.covariance)
+    }
+
+    /// Variances of `(x, z, yaw)` for the target at `t` with yaw `beta` in the camera frame
+    /// and the covariance of `(t_x, t_y, t_z, beta)` (first order: `p = -R_y(-beta) t`,
+    /// `yaw = -beta`).
+    pub fn variances_of(
+        t: &nalgebra::Vector3<f64>,
+        beta: f64,
+        covariance: &Matrix4<f64>,
+    ) -> [f64; 3] {
         let (s, c) = beta.sin_cos();
-        let t = fix.t_m;
         // x = -(c tx - s tz), z = -(s tx + c tz) with R_y(-beta) = [[c, 0, -s], [0, 1, 0], [s, 0, c]].
         let jx = [-c, 0.0, s, s * t.x + c * t.z];
         let jz = [-s, 0.0, -c, -c * t.x + s * t.z];
@@ -82,9 +90,9 @@ impl ChaserPose {
             v
         };
         [
-            quad(&jx, &fix.covariance),
-            quad(&jz, &fix.covariance),
-            fix.covariance[(3, 3)],
+            quad(&jx, covariance),
+            quad(&jz, covariance),
+            covariance[(3, 3)],
         ]
     }
 }
@@ -125,15 +133,11 @@ impl DockSensor {
             .detector
             .detect_ir(image)
             .context("detecting the IR LEDs")?;
-        let mut centroids = [[0.0; 2]; 4];
-        let n = found.blobs.len();
-        if n != 3 {
+        let [a, b, c] = found.blobs.as_slice() else {
+            let n = found.blobs.len();
             return Err(anyhow!("expected the target's 3 IR LEDs, found {n} blobs"));
-        }
-        for (c, b) in centroids.iter_mut().zip(&found.blobs) {
-            *c = b.centroid_px;
-        }
-        let leds_px = order_leds(&centroids[..3])?;
+        };
+        let leds_px = order_leds(&[a.centroid_px, b.centroid_px, c.centroid_px])?;
         let fix = solve(&self.camera, &self.target, &leds_px, &self.solver)
             .context("solving the three-LED pose")?;
         Ok(DockFix { fix, leds_px })
@@ -197,16 +201,50 @@ pub fn chaser_pose_from_message(fix: &PoseFix) -> Result<(ChaserPose, [f64; 3])>
             m[(a, b)] = c[i][j];
         }
     }
-    let beta = -pose.yaw;
-    let proxy = ThreeLedFix {
-        camera_from_target,
-        t_m: camera_from_target.translation.vector,
-        yaw_rad: beta,
-        rms_px: 0.0,
-        covariance: m,
-        model: visnav_pose::three_led::Model::Planar,
-        start: visnav_pose::three_led::Start::ClosedForm,
-        iterations: 0,
-    };
-    Ok((pose, ChaserPose::variances(&proxy)))
+    let variances = ChaserPose::variances_of(&camera_from_target.translation.vector, -pose.yaw, &m);
+    Ok((pose, variances))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Translation3, UnitQuaternion, Vector3};
+    use visnav_pose::three_led::{Model, Start};
+
+    #[test]
+    fn the_fix_message_round_trips_to_the_chasers_pose_and_variances() {
+        let camera_from_target = Isometry3::from_parts(
+            Translation3::new(-0.1, 0.0, 0.9),
+            UnitQuaternion::from_axis_angle(&Vector3::y_axis(), -0.05),
+        );
+        let mut covariance =
+            Matrix4::from_diagonal(&nalgebra::Vector4::new(1e-8, 1e-8, 4e-8, 1e-8));
+        covariance[(0, 3)] = 5e-9;
+        covariance[(3, 0)] = 5e-9;
+        let fix = DockFix {
+            fix: ThreeLedFix {
+                camera_from_target,
+                t_m: camera_from_target.translation.vector,
+                yaw_rad: -0.05,
+                rms_px: 0.01,
+                covariance,
+                model: Model::Planar,
+                start: Start::ClosedForm,
+                iterations: 3,
+            },
+            leds_px: [[0.0; 2]; 3],
+        };
+        let msg = pose_fix_message(42, &fix);
+        assert!(msg.validate().is_ok());
+        let (pose, var) = chaser_pose_from_message(&msg).unwrap();
+        let direct = ChaserPose::from_camera_from_target(&camera_from_target);
+        assert!((pose.x_m - direct.x_m).abs() < 1e-12 && (pose.z_m - direct.z_m).abs() < 1e-12);
+        assert!((pose.yaw - 0.05).abs() < 1e-12);
+        let want = ChaserPose::variances(&fix.fix);
+        for (a, b) in var.iter().zip(want) {
+            assert!((a - b).abs() < 1e-20 && *a > 0.0);
+        }
+        // The chaser at (x, z): the target origin is in front of the camera.
+        assert!(direct.z_m < -0.8);
+    }
 }
