@@ -38,10 +38,14 @@ enum Command {
     /// Localize a marker constellation from images (stereo LED line).
     #[command(subcommand)]
     Localize(cmd::localize::Command),
+    /// The dock mission (AUDASS): `visnav dock fix` fixes three IR LEDs in images; `visnav
+    /// dock` runs the paper's closed-loop experiments on the simulator and writes the plots.
+    Dock(cmd::dock::Args),
     /// The lander mission: the Micro-RoSA-2 experiment on the simulator.
     #[command(subcommand)]
     Lander(cmd::lander::Command),
-    /// Run one of the lander mission's nodes (ground, lander, rover) as a process over Zenoh.
+    /// Run one of the missions' nodes (lander: ground, lander, rover; dock: dock-sensor,
+    /// dock-control) as a process over Zenoh.
     Node(cmd::node::Args),
     /// Feed a node recording (MCAP) back through its node and check it sends the same.
     Replay(cmd::replay::Args),
@@ -71,6 +75,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Marker(args) => cmd::marker::run(&args),
         Command::Stereo(command) => cmd::stereo::run(command),
         Command::Sim(command) => cmd::sim::run(command),
+        Command::Dock(args) => cmd::dock::run(&args),
         Command::Lander(command) => cmd::lander::run(command),
         Command::Localize(command) => cmd::localize::run(command),
         Command::Node(args) => cmd::node::run(&args),
