@@ -251,13 +251,13 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
     // Measured: 5 of 159 sets refused as ambiguous (one blob in one image, two in the other,
     // where two assignments with different poses fit within chi^2 6: no fix rather than a
     // guess; the one-hot frames serve them where the board is in the loop), none wrong; the
-    // merged-case RMS 1.95-3.73x that of the one-hot frames of the same placements (issue
-    // 11's goal is 2x: the tails of a neighbouring spot below the threshold still bias
-    // centroids); position NEES mean 0.41 against the pair fit's 0.40 (both
+    // merged-case RMS 1.50-2.75x that of the one-hot frames of the same placements (issue
+    // 11's goal is 2x; 2.75 at 3.5 m, 1.95-3.73x before the detector removed neighbouring
+    // spots' tails from the windows); position NEES mean 0.44 against the pair fit's 0.40 (both
     // conservative alike: the blobs' assumed 0.05 px against the detector's 0.03 px).
-    assert!(failed <= 6, "{failed}");
+    assert!(failed <= 5, "{failed}");
     assert_eq!(wrong, 0);
-    assert!(worst_ratio < 3.8, "{worst_ratio}");
+    assert!(worst_ratio < 2.9, "{worst_ratio}");
     assert!((0.35..0.55).contains(&mean_nees), "{mean_nees}");
     assert!(mean_nees / unmerged_mean_nees < 1.5);
 }

@@ -30,7 +30,7 @@ fn traverse_reaches_the_site_recordings_are_deterministic_and_replay_identically
     // The figures that matter: it got there, never touched a rock, stayed on the path, and the
     // lander's fixes were as good as its calibration allows (lander evaluate: up to 48 mm).
     // Bounds just above the measured figures (arrived 0.015 m from the site, clearance
-    // 0.404 m, cross-track 0.070 m, 81 fixes in the 40 s at 24.8 mm RMS, most of them
+    // 0.404 m, cross-track 0.070 m, 81 fixes in the 40 s at 25.9 mm RMS, most of them
     // merged-LED fits while the rover drives toward the lander).
     assert!(r.arrived, "{r:?}");
     assert!(

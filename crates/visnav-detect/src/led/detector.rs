@@ -562,10 +562,71 @@ impl LedDetector {
         region
     }
 
+    /// Removes the tails of neighbouring spots from each spot's centroid. A neighbour's pixels
+    /// above the threshold are left out of a window already, but its tails below it are not:
+    /// they pull the centroid toward it by up to a third of a pixel on the lander at 4 px
+    /// spacing. Each neighbour that reaches a spot's window is modelled as a Gaussian of its
+    /// signal and spread and subtracted from the weights there; two passes, each with the
+    /// other spots' centroids of the pass before.
+    fn deblend<S: Source>(&mut self, source: &S, width: usize, spots: &mut [WindowedSpot]) {
+        let base = self.base;
+        let offset = source.weight_offset();
+        for _ in 0..2 {
+            let previous: Vec<WindowedSpot> = spots.to_vec();
+            for spot in spots.iter_mut() {
+                let neighbours: Vec<&WindowedSpot> = previous
+                    .iter()
+                    .filter(|n| n.own != spot.own && n.reaches(&spot.window))
+                    .collect();
+                if neighbours.is_empty() {
+                    continue;
+                }
+                let w = &spot.window;
+                let (mut s, mut sx, mut sy) = (0.0f64, 0.0f64, 0.0f64);
+                for y in w.y0..=w.y1 {
+                    for x in w.x0..=w.x1 {
+                        if self
+                            .labels
+                            .get(y * width + x)
+                            .is_some_and(|&l| l >= base && l != spot.own)
+                        {
+                            continue;
+                        }
+                        let (xf, yf) = (x as f64, y as f64);
+                        let tails: f64 = neighbours.iter().map(|n| n.model(xf, yf)).sum();
+                        let v = f64::from(source.value(x, y).saturating_sub(offset));
+                        let weight = (v - tails).max(0.0);
+                        s += weight;
+                        sx += weight * xf;
+                        sy += weight * yf;
+                    }
+                }
+                if s > 0.0 {
+                    spot.centroid = [sx / s, sy / s];
+                }
+            }
+        }
+        for spot in spots.iter() {
+            match spot.out {
+                SpotRef::Blob(i) => {
+                    if let Some(b) = self.out.blobs.get_mut(i) {
+                        b.centroid_px = spot.centroid;
+                    }
+                }
+                SpotRef::Merged(i) => {
+                    if let Some(m) = self.out.merged.get_mut(i) {
+                        m.centroid_px = spot.centroid;
+                    }
+                }
+            }
+        }
+    }
+
     fn classify<S: Source>(&mut self, source: &S, width: usize, height: usize, threshold: u8) {
         let c = self.config;
         let margin = c.centroid_margin_px as usize;
         let base = self.base;
+        let mut spots: Vec<WindowedSpot> = Vec::new();
         for (index, region) in self.regions.iter().enumerate() {
             let own = base + index as u32;
             let bbox = region.bbox();
@@ -624,6 +685,14 @@ impl LedDetector {
                     None
                 };
                 let merged_index = self.out.merged.len() as u32;
+                spots.push(WindowedSpot::new(
+                    SpotRef::Merged(merged_index as usize),
+                    window,
+                    own,
+                    m.centroid_px(&window, Weighting::Intensity),
+                    m.s,
+                    moments_px2,
+                ));
                 self.out.merged.push(MergedBlob {
                     centroid_px: m.centroid_px(&window, Weighting::Intensity),
                     sum: m.s,
@@ -658,6 +727,14 @@ impl LedDetector {
                 }
                 continue;
             }
+            spots.push(WindowedSpot::new(
+                SpotRef::Blob(self.out.blobs.len()),
+                window,
+                own,
+                centroid_px,
+                m.s,
+                moments_px2,
+            ));
             self.out.blobs.push(LedBlob {
                 centroid_px,
                 elongation,
@@ -670,6 +747,9 @@ impl LedDetector {
                 split_from: None,
             });
         }
+        if c.weighting == Weighting::Intensity && spots.len() > 1 {
+            self.deblend(source, width, &mut spots);
+        }
         self.out.blobs.sort_unstable_by(|a, b| {
             b.sum
                 .cmp(&a.sum)
@@ -677,6 +757,62 @@ impl LedDetector {
                 .then(a.bbox.x.cmp(&b.bbox.x))
                 .then(a.centroid_px[0].total_cmp(&b.centroid_px[0]))
         });
+    }
+}
+
+/// Which output a [`WindowedSpot`] is.
+#[derive(Debug, Clone, Copy)]
+enum SpotRef {
+    Blob(usize),
+    Merged(usize),
+}
+
+/// A reported spot with what deblending needs: its window, label, centroid, signal and size.
+#[derive(Debug, Clone, Copy)]
+struct WindowedSpot {
+    out: SpotRef,
+    window: Window,
+    own: u32,
+    centroid: [f64; 2],
+    sum: f64,
+    /// Variance per axis of a Gaussian with the spot's spread (the mean of its principal
+    /// moments less a pixel's 1/12), px^2.
+    sigma2: f64,
+}
+
+impl WindowedSpot {
+    fn new(
+        out: SpotRef,
+        window: Window,
+        own: u32,
+        centroid: [f64; 2],
+        sum: u64,
+        moments: [f64; 3],
+    ) -> Self {
+        Self {
+            out,
+            window,
+            own,
+            centroid,
+            sum: sum as f64,
+            sigma2: (0.5 * (moments[0] + moments[1]) - 1.0 / 12.0).max(0.09),
+        }
+    }
+
+    /// The spot's modelled weight at pixel `(x, y)`: a Gaussian of its signal and spread.
+    fn model(&self, x: f64, y: f64) -> f64 {
+        let (dx, dy) = (x - self.centroid[0], y - self.centroid[1]);
+        self.sum / (std::f64::consts::TAU * self.sigma2)
+            * (-(dx * dx + dy * dy) / (2.0 * self.sigma2)).exp()
+    }
+
+    /// Whether its 4-sigma disc reaches `window`.
+    fn reaches(&self, window: &Window) -> bool {
+        let r = 4.0 * self.sigma2.sqrt();
+        self.centroid[0] + r >= window.x0 as f64
+            && self.centroid[0] - r <= window.x1 as f64
+            && self.centroid[1] + r >= window.y0 as f64
+            && self.centroid[1] - r <= window.y1 as f64
     }
 }
 

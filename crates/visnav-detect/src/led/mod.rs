@@ -16,7 +16,13 @@
 //! direction), and report each remaining region's weighted centroid over its box enlarged by a
 //! margin, in OpenCV's pixel convention (the centre of the top-left pixel is `(0, 0)`). Pixels
 //! of a neighbouring region inside the margin are left out and the blob is flagged
-//! [`LedBlob::crowded`]. See [`detector`] for the algorithm and why it is sparse.
+//! [`LedBlob::crowded`]; the neighbours' tails below the threshold, which the margin takes in
+//! too, are modelled as Gaussians of their signal and spread and subtracted (deblending). A
+//! not-round region with two peaks and a saddle is split into two blobs by a two-spot fit
+//! (within 0.13 px at 3 m, 0.30 px at 8 m); every not-round region is also reported whole in
+//! [`Detections::merged`] with its intensity-weighted mean (within 0.023 px of its spots'
+//! mean), for the lander's merged-LED fit. See [`detector`] for the algorithm and why it is
+//! sparse.
 //!
 //! # Accuracy and speed (measured, `tests/led_sim.rs`, `tools/peer/peer_led.py`)
 //! - Lander, rover 3 to 8 m, both cameras: centroid error RMS 0.017 px, max 0.05 px

@@ -264,8 +264,9 @@ fn observations(d: &Detections) -> Vec<SpotObservation> {
         }))
         .collect();
     // The detector's centroid noise (0.03 px RMS on the lander's sweep) with a margin; a
-    // blob with another within NEAR_PX has that one's tails in its window, below the
-    // threshold and so not flagged crowded, which pulls it by up to a third of a pixel.
+    // blob with another within NEAR_PX shares its window with that one's tails, which the
+    // detector models and removes, but not perfectly (0.08 px: the merged sweep's NEES then
+    // matches the pair fit's).
     let centres: Vec<[f64; 2]> = out.iter().map(|o| o.centroid_px).collect();
     for (i, o) in out.iter_mut().enumerate() {
         let nearest = centres
@@ -274,7 +275,7 @@ fn observations(d: &Detections) -> Vec<SpotObservation> {
             .filter(|&(j, _)| j != i)
             .map(|(_, c)| (c[0] - o.centroid_px[0]).hypot(c[1] - o.centroid_px[1]))
             .fold(f64::INFINITY, f64::min);
-        o.sigma_px = if nearest < NEAR_PX { 0.15 } else { 0.05 };
+        o.sigma_px = if nearest < NEAR_PX { 0.08 } else { 0.05 };
     }
     out
 }
