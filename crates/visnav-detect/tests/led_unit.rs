@@ -248,10 +248,15 @@ fn binary_weighting_and_crowding() {
         .unwrap();
     assert_eq!(found.blobs.len(), 2);
     assert!(found.blobs.iter().all(|b| b.crowded));
-    // The neighbour's pixels are excluded: each centroid is its own spot's centre.
+    // The neighbour's pixels are excluded: each centroid is its own spot's centre (to 1e-8
+    // px: deblending subtracts the neighbour's modelled Gaussian tail, which is all but zero
+    // on these hard-edged squares).
     let mut xs: Vec<f64> = found.blobs.iter().map(|b| b.centroid_px[0]).collect();
     xs.sort_by(f64::total_cmp);
-    assert_eq!(xs, [10.5, 13.5]);
+    assert!(
+        (xs[0] - 10.5).abs() < 1e-8 && (xs[1] - 13.5).abs() < 1e-8,
+        "{xs:?}"
+    );
 }
 
 #[test]
