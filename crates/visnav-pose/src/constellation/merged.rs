@@ -289,7 +289,7 @@ struct LevelFit<'a> {
 }
 
 /// Seeds pre-refined per omission level, lowest seed cost first.
-const PRE_REFINED: usize = 8;
+const PRE_REFINED: usize = 5;
 
 /// Largest ray gap (pixels) between two single-LED blobs paired by a hypothesis seed.
 const MAX_SINGLE_GAP_PX: f64 = 3.0;
@@ -578,7 +578,7 @@ impl MergedLineFitter {
         // The spacing is measured when the blobs hold enough for seven parameters with one
         // to spare; otherwise it is not (NaN), rather than the constellation's own values.
         let measured = if 2 * (model.explained(0) + model.explained(1)) >= 8 {
-            self.refine(model, state, Freedom::PoseAndSpacing, 30)
+            self.refine(model, state, Freedom::PoseAndSpacing, 10)
                 .map(|(s, _)| s)
         } else {
             None
