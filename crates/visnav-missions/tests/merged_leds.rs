@@ -74,8 +74,8 @@ fn run_set(
         &roff.view(),
         MergedLeds::Fit,
     );
-    let counts = loc.last_blob_counts();
-    let one_spot_each = counts.left == 1 && counts.right == 1;
+    let [left, right] = loc.last_observations();
+    let one_spot_each = left.len() == 1 && right.len() == 1;
     // The one-hot frames of the same placement against the set's own dark frames.
     let singles: Vec<[visnav_image::Image<u8>; 2]> = (0..3)
         .map(|k| {
@@ -171,18 +171,7 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
                 }
                 for s in 0..seeds {
                     let seed = 5000 + 1000 * ri as u64 + 100 * ci as u64 + 10 * ti as u64 + s;
-                    let o = run_set(&mut sim, &mut loc, range_m, seed);
-                    if std::env::var("DBG").is_ok() {
-                        let c = loc.last_blob_counts();
-                        eprintln!(
-                            "DBG {range_m} {aim:?} {sep_px} blobs {}+{} err {:?} onehot {:?}",
-                            c.left,
-                            c.right,
-                            o.error_mm.map(|e| (e * 100.0).round() / 100.0),
-                            o.one_hot_error_mm.map(|e| (e * 100.0).round() / 100.0)
-                        );
-                    }
-                    merged.push(o);
+                    merged.push(run_set(&mut sim, &mut loc, range_m, seed));
                 }
             }
         }

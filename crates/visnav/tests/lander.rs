@@ -126,6 +126,17 @@ fn merged_leds_are_fixed_from_the_single_set_and_the_sequential_frames_agree() {
         )
         .unwrap();
     assert_eq!(single.mode, FixMode::Merged);
+    // Refused when the merged-LED fit is not wanted (the caller takes one-hot frames).
+    assert!(
+        loc.fix_set(
+            &lon.view(),
+            &loff.view(),
+            &ron.view(),
+            &roff.view(),
+            MergedLeds::Refuse,
+        )
+        .is_err()
+    );
     // The lander's measurement with the marker board in the loop takes the same fit and
     // needs no one-hot frames.
     let m = sim.measure(&mut loc, 3).unwrap();

@@ -74,6 +74,12 @@ pub struct LedDetector {
     regions: Vec<Region>,
     out: Detections,
     size: (usize, usize),
+    /// The frame's reported spots with their windows, for deblending.
+    spots: Vec<WindowedSpot>,
+    /// Deblending's copy of the spots of the pass before.
+    previous_spots: Vec<WindowedSpot>,
+    /// Deblending's neighbours of one spot (indices into `previous_spots`).
+    neighbours: Vec<usize>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -314,6 +320,9 @@ impl LedDetector {
                 diagnostics: Diagnostics::default(),
             },
             size: (0, 0),
+            spots: Vec::with_capacity(cap),
+            previous_spots: Vec::with_capacity(cap),
+            neighbours: Vec::with_capacity(cap),
         })
     }
 
@@ -571,13 +580,20 @@ impl LedDetector {
     fn deblend<S: Source>(&mut self, source: &S, width: usize, spots: &mut [WindowedSpot]) {
         let base = self.base;
         let offset = source.weight_offset();
+        let mut previous = std::mem::take(&mut self.previous_spots);
+        let mut neighbours = std::mem::take(&mut self.neighbours);
         for _ in 0..2 {
-            let previous: Vec<WindowedSpot> = spots.to_vec();
+            previous.clear();
+            previous.extend_from_slice(spots);
             for spot in spots.iter_mut() {
-                let neighbours: Vec<&WindowedSpot> = previous
-                    .iter()
-                    .filter(|n| n.own != spot.own && n.reaches(&spot.window))
-                    .collect();
+                neighbours.clear();
+                neighbours.extend(
+                    previous
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, n)| n.own != spot.own && n.reaches(&spot.window))
+                        .map(|(k, _)| k),
+                );
                 if neighbours.is_empty() {
                     continue;
                 }
@@ -593,7 +609,11 @@ impl LedDetector {
                             continue;
                         }
                         let (xf, yf) = (x as f64, y as f64);
-                        let tails: f64 = neighbours.iter().map(|n| n.model(xf, yf)).sum();
+                        let tails: f64 = neighbours
+                            .iter()
+                            .filter_map(|&k| previous.get(k))
+                            .map(|n| n.model(xf, yf))
+                            .sum();
                         let v = f64::from(source.value(x, y).saturating_sub(offset));
                         let weight = (v - tails).max(0.0);
                         s += weight;
@@ -606,6 +626,8 @@ impl LedDetector {
                 }
             }
         }
+        self.previous_spots = previous;
+        self.neighbours = neighbours;
         for spot in spots.iter() {
             match spot.out {
                 SpotRef::Blob(i) => {
@@ -626,7 +648,8 @@ impl LedDetector {
         let c = self.config;
         let margin = c.centroid_margin_px as usize;
         let base = self.base;
-        let mut spots: Vec<WindowedSpot> = Vec::new();
+        let mut spots = std::mem::take(&mut self.spots);
+        spots.clear();
         for (index, region) in self.regions.iter().enumerate() {
             let own = base + index as u32;
             let bbox = region.bbox();
@@ -750,6 +773,7 @@ impl LedDetector {
         if c.weighting == Weighting::Intensity && spots.len() > 1 {
             self.deblend(source, width, &mut spots);
         }
+        self.spots = spots;
         self.out.blobs.sort_unstable_by(|a, b| {
             b.sum
                 .cmp(&a.sum)

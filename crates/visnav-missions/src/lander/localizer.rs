@@ -26,15 +26,6 @@ pub enum FixMode {
     Sequential,
 }
 
-/// Blobs per image of a set.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct BlobCounts {
-    /// In the left image.
-    pub left: usize,
-    /// In the right image.
-    pub right: usize,
-}
-
 /// Whether a set whose images show fewer separate LEDs than there are is fitted as merged
 /// blobs ([`LanderLocalizer::fix_set`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -101,15 +92,6 @@ impl LanderLocalizer {
             peak,
             pixel_count: pixels,
         })
-    }
-
-    /// Blobs of the last set in each image as the merged-LED fit sees them (separate LEDs and
-    /// merged regions, split or not, each counted once).
-    pub fn last_blob_counts(&self) -> BlobCounts {
-        BlobCounts {
-            left: observations(self.left.last()).len(),
-            right: observations(self.right.last()).len(),
-        }
     }
 
     /// The blobs of the last set as the merged-LED fit sees them: `[left, right]`.

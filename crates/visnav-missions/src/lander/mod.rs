@@ -43,6 +43,6 @@ pub use experiment::{
     Calibration, Evaluation, ExperimentConfig, Placement, PlacementResult, calibration_with_error,
     evaluate, paper_placements,
 };
-pub use localizer::{BlobCounts, FixMode, LanderLocalizer, MergedLeds, SetFix};
+pub use localizer::{FixMode, LanderLocalizer, MergedLeds, SetFix};
 pub use simulated::{AimAt, SensorNoise, SimulatedLander};
 pub use track::{TrackRecord, track};

@@ -101,23 +101,20 @@ impl SimulatedLander {
 
     /// Puts the rover at a placement.
     pub fn place(&mut self, p: &Placement) {
-        // Head at the world origin looking along +x, 1.2 m up.
-        let (x, y) = (p.range_m * p.bearing.cos(), p.range_m * p.bearing.sin());
-        let line_of_sight = p.bearing;
-        self.sim.place_ground_pose(x, y, line_of_sight + p.heading);
         if p.overlap {
-            // Orient the body's x axis (the LED line) along the ray from the left camera
-            // through the middle LED: all three LEDs then project onto one pixel.
-            let middle_in_body = self.sim.plate().leds_in_body()[1];
-            let middle = self.sim.world_from_rover() * middle_in_body;
-            let camera = Point3::from(self.sim.world_from_left().translation.vector);
-            let dir = (middle - camera).normalize();
-            let rotation = UnitQuaternion::rotation_between(&Vector3::x(), &dir)
-                .unwrap_or_else(UnitQuaternion::identity);
-            let t = middle.coords - rotation * middle_in_body.coords;
-            self.sim
-                .place_rover(Isometry3::from_parts(Translation3::from(t), rotation));
+            // The LED line along the ray from the left camera through the middle LED: all
+            // three LEDs then project onto one pixel.
+            self.place_aimed(p, AimAt::LeftCamera, 0.0);
+        } else {
+            self.place_on_ground(p);
         }
+    }
+
+    /// The rover on the ground at `p`'s range, bearing and heading (head at the world origin
+    /// looking along +x, 1.2 m up).
+    fn place_on_ground(&mut self, p: &Placement) {
+        let (x, y) = (p.range_m * p.bearing.cos(), p.range_m * p.bearing.sin());
+        self.sim.place_ground_pose(x, y, p.bearing + p.heading);
     }
 
     /// Puts the rover at `p`'s range and bearing with its LED line aimed along the ray from
@@ -125,8 +122,7 @@ impl SimulatedLander {
     /// turn the three LEDs overlap exactly in that camera's image, a small turn spreads them
     /// by a few pixels (partly merged spots).
     pub fn place_aimed(&mut self, p: &Placement, camera: AimAt, turn_rad: f64) {
-        let (x, y) = (p.range_m * p.bearing.cos(), p.range_m * p.bearing.sin());
-        self.sim.place_ground_pose(x, y, p.bearing + p.heading);
+        self.place_on_ground(p);
         let middle_in_body = self.sim.plate().leds_in_body()[1];
         let middle = self.sim.world_from_rover() * middle_in_body;
         let world_from_left = self.sim.world_from_left();

@@ -715,13 +715,11 @@ impl MergedLineFitter {
                     .enumerate()
                     .filter_map(|(i, p)| p.map(|p| (i, p)))
                     .collect();
-                let [(i, a), (j, b)] = seen.as_slice() else {
+                let [(i, a), (_, b)] = seen.as_slice() else {
                     return None;
                 };
-                let d = b - a;
-                let o = d.try_normalize(1e-9)?;
+                let o = (b - a).try_normalize(1e-9)?;
                 let p = a.coords - o * s[*i];
-                let _ = j;
                 Some(LineState { p, o, s })
             }
         }
