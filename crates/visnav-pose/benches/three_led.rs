@@ -7,7 +7,6 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use visnav_detect::led::{Config, LedDetector};
-use visnav_geom::Distortion;
 use visnav_pose::three_led::{Model, ThreeLedConfig, ThreeLedTarget, order_leds, solve};
 use visnav_sim::scenario::{CameraSpec, Mission, Scenario, Simulation};
 use visnav_sim::sensor::SensorConfig;
@@ -20,19 +19,7 @@ fn bench(c: &mut Criterion) {
     let Mission::Dock(m) = &mut s.mission else {
         unreachable!()
     };
-    m.camera = CameraSpec {
-        width: 1280,
-        height: 1024,
-        fx: 1500.0,
-        fy: 1500.0,
-        cx: 639.5,
-        cy: 511.5,
-        distortion: Distortion {
-            k1: -0.12,
-            k2: 0.05,
-            ..Distortion::default()
-        },
-    };
+    m.camera = CameraSpec::dock_1280x1024();
     m.start = ChaserState {
         x_m: 0.1,
         z_m: -1.2,

@@ -59,6 +59,24 @@ pub struct CameraSpec {
 }
 
 impl CameraSpec {
+    /// The dock's 1.3 Mpixel camera (AUDASS): 1280x1024, 1500 px focal length, k1 = -0.12,
+    /// k2 = 0.05; the dock sensor's accuracy and speed are measured with it.
+    pub fn dock_1280x1024() -> Self {
+        Self {
+            width: 1280,
+            height: 1024,
+            fx: 1500.0,
+            fy: 1500.0,
+            cx: 639.5,
+            cy: 511.5,
+            distortion: Distortion {
+                k1: -0.12,
+                k2: 0.05,
+                ..Distortion::default()
+            },
+        }
+    }
+
     /// The camera model.
     pub fn model(&self) -> Result<CameraModel, SimError> {
         let intrinsics = Intrinsics {

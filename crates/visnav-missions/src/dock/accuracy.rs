@@ -8,29 +8,11 @@ use anyhow::{Context, Result, anyhow};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use serde::Serialize;
 use std::time::Instant;
-use visnav_geom::Distortion;
 use visnav_pose::three_led::{ThreeLedConfig, ThreeLedTarget};
 use visnav_sim::rng::SimRng;
 use visnav_sim::scenario::{CameraSpec, Mission, Scenario, Simulation};
 use visnav_sim::sensor::SensorConfig;
 use visnav_sim::vehicles::chaser::ChaserState;
-
-/// The camera of the evaluation: 1280x1024, 1500 px focal length, k1 = -0.12, k2 = 0.05.
-pub fn camera_1280x1024() -> CameraSpec {
-    CameraSpec {
-        width: 1280,
-        height: 1024,
-        fx: 1500.0,
-        fy: 1500.0,
-        cx: 639.5,
-        cy: 511.5,
-        distortion: Distortion {
-            k1: -0.12,
-            k2: 0.05,
-            ..Distortion::default()
-        },
-    }
-}
 
 /// The figures.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -68,7 +50,7 @@ pub fn evaluate(frames: usize, seed: u64) -> Result<Accuracy> {
     let Mission::Dock(m) = &mut scenario.mission else {
         return Err(anyhow!("the default dock scenario is not a dock mission"));
     };
-    m.camera = camera_1280x1024();
+    m.camera = CameraSpec::dock_1280x1024();
     let camera = m.camera.model()?;
     let target = ThreeLedTarget::new(m.a_m, m.b_m)?;
     let mut sensor = DockSensor::new(
