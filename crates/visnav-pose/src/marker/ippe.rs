@@ -3,55 +3,14 @@
 //! Jacobian of the plane-to-image homography at the plane's origin; translations follow by
 //! linear least squares (as OpenCV's `solvePnP(SOLVEPNP_IPPE)`).
 
-use nalgebra::{DMatrix, Matrix2, Matrix3, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 /// Homography (row-major, `h[2][2] = 1`) taking plane points `(x, y)` to normalised image points,
-/// by the normalised DLT (4 or more points, no three collinear).
+/// by `visnav_geom`'s normalised DLT (4 or more points, no three collinear).
 pub(crate) fn homography(plane: &[Vector2<f64>], image: &[Vector2<f64>]) -> Option<Matrix3<f64>> {
-    let n = plane.len();
-    if n < 4 || image.len() != n {
-        return None;
-    }
-    let norm = |p: &[Vector2<f64>]| -> Matrix3<f64> {
-        let c = p.iter().fold(Vector2::zeros(), |a, b| a + b) / n as f64;
-        let d = p.iter().map(|q| (q - c).norm()).sum::<f64>() / n as f64;
-        let s = if d > 0.0 {
-            std::f64::consts::SQRT_2 / d
-        } else {
-            1.0
-        };
-        Matrix3::new(s, 0.0, -s * c.x, 0.0, s, -s * c.y, 0.0, 0.0, 1.0)
-    };
-    let (tp, ti) = (norm(plane), norm(image));
-    let mut a = DMatrix::<f64>::zeros(2 * n, 9);
-    for k in 0..n {
-        let p = tp * Vector3::new(plane[k].x, plane[k].y, 1.0);
-        let q = ti * Vector3::new(image[k].x, image[k].y, 1.0);
-        let (x, y, u, v) = (p.x, p.y, q.x, q.y);
-        let r0 = [x, y, 1.0, 0.0, 0.0, 0.0, -u * x, -u * y, -u];
-        let r1 = [0.0, 0.0, 0.0, x, y, 1.0, -v * x, -v * y, -v];
-        for j in 0..9 {
-            a[(2 * k, j)] = r0[j];
-            a[(2 * k + 1, j)] = r1[j];
-        }
-    }
-    // Null vector of A: the eigenvector of A^T A with the smallest eigenvalue.
-    let ata = a.transpose() * &a;
-    let eig = nalgebra::SymmetricEigen::new(ata);
-    let (imin, _) = eig
-        .eigenvalues
-        .iter()
-        .enumerate()
-        .min_by(|x, y| x.1.total_cmp(y.1))?;
-    let h = eig.eigenvectors.column(imin);
-    let hn = Matrix3::new(h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], h[8]);
-    let ti_inv = ti.try_inverse()?;
-    let hm = ti_inv * hn * tp;
-    let s = hm[(2, 2)];
-    if s.abs() < 1e-15 || !s.is_finite() {
-        return None;
-    }
-    Some(hm / s)
+    let as_arrays =
+        |p: &[Vector2<f64>]| -> Vec<[f64; 2]> { p.iter().map(|q| [q.x, q.y]).collect() };
+    visnav_geom::homography_dlt(&as_arrays(plane), &as_arrays(image))
 }
 
 /// The two rotations of IPPE from the homography `h` (plane to normalised image).

@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""Generate the OpenCV reference that crates/visnav-calib/tests/opencv_chessboard.rs compares
+against: OpenCV's chessboard corners on the 13 canonical pairs of
+../shared/realdata/opencv_stereo_chessboard_9x6 (the list in stereo_calib.xml), and OpenCV's
+mono and stereo calibrations from those corners.
+
+Run from the repository root:
+
+    python3 tools/golden/gen_calib.py
+
+Deterministic (no randomness). Corners: findChessboardCorners (adaptive threshold, normalise)
+then cornerSubPix (11x11 window, 30 iterations or 0.01 px), as OpenCV's stereo_calib.cpp sample
+does. Square 0.025 m (the value of OpenCV's left_intrinsics.yml).
+
+Calibrations, each with its flags written next to the result:
+- mono, flags 0 (fx, fy, cx, cy, k1 k2 p1 p2 k3), for each camera;
+- stereo with both cameras' intrinsics fixed at their mono results (CALIB_FIX_INTRINSIC);
+- stereo with the intrinsics refined jointly from the mono results (CALIB_USE_INTRINSIC_GUESS).
+"""
+
+import json
+import os
+import time
+import xml.etree.ElementTree as ET
+
+import cv2
+import numpy as np
+
+from golden_common import require_opencv
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+DATA = os.path.join(ROOT, "..", "shared", "realdata", "opencv_stereo_chessboard_9x6")
+OUT = os.path.join(ROOT, "crates", "visnav-calib", "tests", "golden", "opencv_chessboard_9x6.json")
+PATTERN = (9, 6)
+SQUARE = 0.025
+CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 30, 0.01)
+
+
+def image_list():
+    root = ET.parse(os.path.join(DATA, "opencv_samples_data", "stereo_calib.xml")).getroot()
+    names = root.find("imagelist").text.split()
+    names = [n.strip('"') for n in names]
+    return list(zip(names[0::2], names[1::2]))
+
+
+def find(path):
+    img = cv2.imread(path, cv2.IMREAD_GRAYSCALE)
+    if img is None:
+        raise SystemExit(f"gen_calib.py: cannot read {path}")
+    flags = cv2.CALIB_CB_ADAPTIVE_THRESH | cv2.CALIB_CB_NORMALIZE_IMAGE
+    ok, corners = cv2.findChessboardCorners(img, PATTERN, flags=flags)
+    if not ok:
+        return img, None
+    corners = cv2.cornerSubPix(img, corners, (11, 11), (-1, -1), CRITERIA)
+    return img, corners
+
+
+def board_points():
+    pts = np.zeros((PATTERN[0] * PATTERN[1], 3), np.float32)
+    pts[:, :2] = np.mgrid[0:PATTERN[0], 0:PATTERN[1]].T.reshape(-1, 2) * SQUARE
+    return pts
+
+
+def mono(obj, img_pts, size):
+    t0 = time.perf_counter()
+    res = cv2.calibrateCameraExtended(obj, img_pts, size, None, None, flags=0)
+    dt = time.perf_counter() - t0
+    rms, k, d, rvecs, tvecs, std_in, _std_ex, per_view = res
+    return {
+        "flags": 0, "rms_px": rms, "camera_matrix": k.reshape(-1).tolist(),
+        "distortion_coefficients": d.reshape(-1).tolist(),
+        "std_dev_intrinsics": std_in.reshape(-1)[:9].tolist(),
+        "per_view_rms_px": per_view.reshape(-1).tolist(),
+        "rvecs": [r.reshape(-1).tolist() for r in rvecs],
+        "tvecs": [t.reshape(-1).tolist() for t in tvecs],
+        "seconds": dt,
+    }, k, d
+
+
+def stereo(obj, lp, rp, k1, d1, k2, d2, size, flags, name):
+    t0 = time.perf_counter()
+    res = cv2.stereoCalibrate(obj, lp, rp, k1.copy(), d1.copy(), k2.copy(), d2.copy(), size,
+                              flags=flags, criteria=(cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 100, 1e-6))
+    dt = time.perf_counter() - t0
+    rms, k1o, d1o, k2o, d2o, r, t, e, f = res
+    return {
+        "flags": name, "rms_px": rms, "K1": k1o.reshape(-1).tolist(), "D1": d1o.reshape(-1).tolist(),
+        "K2": k2o.reshape(-1).tolist(), "D2": d2o.reshape(-1).tolist(),
+        "R": r.reshape(-1).tolist(), "T": t.reshape(-1).tolist(),
+        "E": e.reshape(-1).tolist(), "F": f.reshape(-1).tolist(), "seconds": dt,
+    }
+
+
+def main():
+    require_opencv("gen_calib.py")
+    cv2.setNumThreads(1)
+    pairs = image_list()
+    out = {"opencv_version": cv2.__version__, "generator": "tools/golden/gen_calib.py",
+           "pattern": list(PATTERN), "square_m": SQUARE, "subpix_window": [11, 11], "views": []}
+    t0 = time.perf_counter()
+    size = None
+    lp, rp = [], []
+    for left, right in pairs:
+        limg, lc = find(os.path.join(DATA, left))
+        rimg, rc = find(os.path.join(DATA, right))
+        size = (limg.shape[1], limg.shape[0])
+        out["views"].append({
+            "left": left, "right": right,
+            "left_corners": None if lc is None else lc.reshape(-1, 2).tolist(),
+            "right_corners": None if rc is None else rc.reshape(-1, 2).tolist(),
+        })
+        if lc is not None and rc is not None:
+            lp.append(lc)
+            rp.append(rc)
+    out["find_seconds"] = time.perf_counter() - t0
+    out["image_size"] = list(size)
+    obj = [board_points() for _ in lp]
+    out["pairs_used"] = len(lp)
+    out["mono_left"], k1, d1 = mono(obj, lp, size)
+    out["mono_right"], k2, d2 = mono(obj, rp, size)
+    out["stereo_fix_intrinsic"] = stereo(obj, lp, rp, k1, d1, k2, d2, size,
+                                         cv2.CALIB_FIX_INTRINSIC, "CALIB_FIX_INTRINSIC")
+    out["stereo_refined"] = stereo(obj, lp, rp, k1, d1, k2, d2, size,
+                                   cv2.CALIB_USE_INTRINSIC_GUESS, "CALIB_USE_INTRINSIC_GUESS")
+    os.makedirs(os.path.dirname(OUT), exist_ok=True)
+    with open(OUT, "w") as f:
+        json.dump(out, f, indent=1)
+        f.write("\n")
+    print(f"{len(lp)} pairs; find {out['find_seconds']:.3f} s; left rms {out['mono_left']['rms_px']:.4f} "
+          f"fx {k1[0, 0]:.3f}; right rms {out['mono_right']['rms_px']:.4f}; stereo fixed "
+          f"{out['stereo_fix_intrinsic']['rms_px']:.4f}, refined {out['stereo_refined']['rms_px']:.4f} "
+          f"T {out['stereo_refined']['T']}; mono {out['mono_left']['seconds']:.4f} s")
+    print(f"wrote {os.path.normpath(OUT)}")
+
+
+if __name__ == "__main__":
+    main()
