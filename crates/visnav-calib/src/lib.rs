@@ -5,7 +5,8 @@
 //! * [`views`]: the input, board points found in each image ([`BoardView`]).
 //! * [`homography`]: Zhang's closed-form initialisation.
 //! * [`solver`] (crate-internal): Levenberg-Marquardt with the Schur complement of the poses.
-//! * [`mono`]: [`calibrate_mono`]. [`model`]: which parameters are free ([`CameraOptions`]).
+//! * [`mono`]: [`calibrate_mono`]; [`stereo`]: [`calibrate_stereo`]. [`model`]: which
+//!   parameters are free ([`CameraOptions`]).
 //!
 //! ```
 //! use nalgebra::{Point2, Point3, Vector3};
@@ -45,6 +46,7 @@ pub mod homography;
 pub mod model;
 pub mod mono;
 mod solver;
+pub mod stereo;
 pub mod views;
 
 pub use error::CalibError;
@@ -52,4 +54,5 @@ pub use model::{CameraOptions, DistortionModel};
 pub use mono::{
     MonoCalibration, MonoOptions, OutlierPolicy, RejectedCorner, RejectedView, calibrate_mono,
 };
+pub use stereo::{StereoCalibration, StereoIntrinsics, StereoOptions, calibrate_stereo};
 pub use views::{BoardPose, BoardView, Observation};

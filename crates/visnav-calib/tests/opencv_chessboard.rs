@@ -5,7 +5,10 @@
 
 use nalgebra::{Point2, Point3};
 use serde_json::Value;
-use visnav_calib::{BoardView, MonoOptions, OutlierPolicy, calibrate_mono};
+use visnav_calib::{
+    BoardView, MonoOptions, OutlierPolicy, StereoIntrinsics, StereoOptions, calibrate_mono,
+    calibrate_stereo,
+};
 
 fn golden() -> Value {
     let path = concat!(
@@ -117,5 +120,73 @@ fn mono_on_opencvs_corners_matches_opencv() {
                 "per-view {ours:?} vs {theirs}"
             );
         }
+    }
+}
+
+fn matrix_close(ours: &[f64], theirs: &[f64], tol: f64) -> f64 {
+    let worst = ours
+        .iter()
+        .zip(theirs)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < tol, "{ours:?} vs {theirs:?}");
+    worst
+}
+
+#[test]
+fn stereo_on_opencvs_corners_matches_opencv() {
+    let g = golden();
+    let (lv, rv) = (views(&g, "left_corners"), views(&g, "right_corners"));
+    for (key, intrinsics) in [
+        ("stereo_fix_intrinsic", StereoIntrinsics::Fixed),
+        ("stereo_refined", StereoIntrinsics::Refine),
+    ] {
+        let opts = StereoOptions {
+            intrinsics,
+            outliers: OutlierPolicy::KEEP_ALL,
+            ..StereoOptions::default()
+        };
+        let t0 = std::time::Instant::now();
+        let cal = calibrate_stereo(&lv, &rv, (640, 480), &opts).unwrap();
+        let dt = t0.elapsed().as_secs_f64();
+        let cv = &g[key];
+        let cv_rms = cv["rms_px"].as_f64().unwrap();
+        let t_cv = f(&cv["T"]);
+        let base_cv = (t_cv[0].powi(2) + t_cv[1].powi(2) + t_cv[2].powi(2)).sqrt();
+        let base = cal.t.norm();
+        eprintln!(
+            "{key}: rms {:.6} (OpenCV {cv_rms:.6}), T {:?} (OpenCV {t_cv:?}), baseline {:.6} m ({:+.4} %), {} iterations, {:.1} ms with both mono solves (OpenCV, stereo alone: {:.1} ms)",
+            cal.rms_px,
+            cal.t.as_slice(),
+            base,
+            100.0 * (base - base_cv) / base_cv,
+            cal.iterations,
+            dt * 1e3,
+            cv["seconds"].as_f64().unwrap() * 1e3
+        );
+        assert!(
+            cal.rms_px <= cv_rms + 1e-6,
+            "{key}: {} vs {cv_rms}",
+            cal.rms_px
+        );
+        assert!(
+            ((base - base_cv) / base_cv).abs() < 1e-5,
+            "{key}: baseline {base} vs {base_cv}"
+        );
+        let r: Vec<f64> = cal.r.transpose().as_slice().to_vec();
+        let wr = matrix_close(&r, &f(&cv["R"]), 1e-6);
+        let wt = matrix_close(cal.t.as_slice(), &t_cv, 1e-7);
+        let k2: Vec<f64> = cal.right.intrinsics.to_matrix_rows().to_vec();
+        let wk = matrix_close(&k2, &f(&cv["K2"]), 1e-3);
+        // F is defined up to scale; both are scaled to F[2][2] = 1.
+        let fr: Vec<f64> = cal.f.transpose().as_slice().to_vec();
+        let fc = f(&cv["F"]);
+        let wf = fr
+            .iter()
+            .zip(&fc)
+            .map(|(a, b)| (a - b).abs() / b.abs().max(1e-9))
+            .fold(0.0, f64::max);
+        eprintln!("  worst |dR| {wr:.2e}, |dT| {wt:.2e} m, |dK2| {wk:.2e} px, F relative {wf:.2e}");
+        assert!(wf < 1e-3, "F {fr:?} vs {fc:?}");
     }
 }
