@@ -2,6 +2,7 @@
 //! `stereoCalibrate` (same models, same flags, same files), with what OpenCV leaves out:
 //! outlier rejection as Kalibr does it and parameter uncertainty.
 //!
+//! * [`board`]: board specifications (`chessboard:9x6:0.025`) and finding boards in images.
 //! * [`views`]: the input, board points found in each image ([`BoardView`]).
 //! * [`homography`]: Zhang's closed-form initialisation.
 //! * [`solver`] (crate-internal): Levenberg-Marquardt with the Schur complement of the poses.
@@ -41,6 +42,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod board;
 mod error;
 pub mod homography;
 pub mod model;
@@ -49,6 +51,7 @@ mod solver;
 pub mod stereo;
 pub mod views;
 
+pub use board::{BoardFinder, BoardSpec, CharucoLayout, FoundBoard};
 pub use error::CalibError;
 pub use model::{CameraOptions, DistortionModel};
 pub use mono::{

@@ -4,7 +4,7 @@
 //! Board frame (OpenCV 4.6 and later): origin at the board's top-left corner, x right, y down
 //! the printed board, z into it; metres.
 
-use nalgebra::{DMatrix, Matrix3, Vector3};
+use nalgebra::Vector3;
 
 use super::refine::bilinear;
 use super::{Detection, FiducialError};
@@ -236,6 +236,7 @@ impl CharucoBoard {
             );
             // Markers in the squares touching the corner, then the ring around them.
             let mut adjacent = 0;
+            let mut touching_corners: Vec<[f64; 2]> = Vec::new();
             let mut plane = Vec::new();
             let mut image = Vec::new();
             for (mid, &(sx, sy)) in self.marker_squares.iter().enumerate() {
@@ -246,6 +247,7 @@ impl CharucoBoard {
                 let near = (-2..=1).contains(&dx) && (-2..=1).contains(&dy);
                 if touching {
                     adjacent += 1;
+                    touching_corners.extend_from_slice(&d.corners);
                 }
                 if near && let Some(obj) = self.marker_corners(mid as u32) {
                     plane.extend_from_slice(&obj);
@@ -255,7 +257,7 @@ impl CharucoBoard {
             if adjacent < 2 {
                 continue;
             }
-            let Some(hm) = homography(&plane, &image) else {
+            let Some(hm) = visnav_geom::homography_dlt(&plane, &image) else {
                 continue;
             };
             let p = hm * Vector3::new(pos[0], pos[1], 1.0);
@@ -263,10 +265,16 @@ impl CharucoBoard {
                 continue;
             }
             let guess = [p.x / p.z, p.y / p.z];
-            // Window: a third of the projected square, 2 to 8 px.
+            // Window: a third of the projected square, 2 to 8 px, and inside the white margin
+            // around the markers: a marker's edge in the window pulls the saddle point off
+            // (OpenCV likewise sizes each corner's window by its nearest marker corner).
             let q = hm * Vector3::new(pos[0] + self.square_m, pos[1], 1.0);
             let sq_px = ((q.x / q.z - guess[0]).powi(2) + (q.y / q.z - guess[1]).powi(2)).sqrt();
-            let half = (sq_px / 3.0).clamp(2.0, 8.0);
+            let nearest_marker = touching_corners
+                .iter()
+                .map(|c| (c[0] - guess[0]).hypot(c[1] - guess[1]))
+                .fold(f64::INFINITY, f64::min);
+            let half = (sq_px / 3.0).min(0.7 * nearest_marker).clamp(2.0, 8.0);
             if let Some(px) = saddle_refine(src, w, h, guess, half) {
                 out.push(CharucoCorner { id: cid, px });
             }
@@ -291,54 +299,6 @@ impl CharucoBoard {
     pub fn is_legacy(&self) -> bool {
         self.legacy
     }
-}
-
-/// Plane-to-image homography by the normalised DLT.
-fn homography(plane: &[[f64; 2]], image: &[[f64; 2]]) -> Option<Matrix3<f64>> {
-    let n = plane.len();
-    if n < 4 || image.len() != n {
-        return None;
-    }
-    let norm = |p: &[[f64; 2]]| -> Matrix3<f64> {
-        let (mut cx, mut cy) = (0.0, 0.0);
-        for q in p {
-            cx += q[0];
-            cy += q[1];
-        }
-        let (cx, cy) = (cx / n as f64, cy / n as f64);
-        let d = p.iter().map(|q| (q[0] - cx).hypot(q[1] - cy)).sum::<f64>() / n as f64;
-        let s = if d > 0.0 {
-            std::f64::consts::SQRT_2 / d
-        } else {
-            1.0
-        };
-        Matrix3::new(s, 0.0, -s * cx, 0.0, s, -s * cy, 0.0, 0.0, 1.0)
-    };
-    let (tp, ti) = (norm(plane), norm(image));
-    let mut a = DMatrix::<f64>::zeros(2 * n, 9);
-    for k in 0..n {
-        let p = tp * Vector3::new(plane[k][0], plane[k][1], 1.0);
-        let q = ti * Vector3::new(image[k][0], image[k][1], 1.0);
-        let (x, y, u, v) = (p.x, p.y, q.x, q.y);
-        let r0 = [x, y, 1.0, 0.0, 0.0, 0.0, -u * x, -u * y, -u];
-        let r1 = [0.0, 0.0, 0.0, x, y, 1.0, -v * x, -v * y, -v];
-        for j in 0..9 {
-            a[(2 * k, j)] = r0[j];
-            a[(2 * k + 1, j)] = r1[j];
-        }
-    }
-    let eig = nalgebra::SymmetricEigen::new(a.transpose() * &a);
-    let (imin, _) = eig
-        .eigenvalues
-        .iter()
-        .enumerate()
-        .min_by(|x, y| x.1.total_cmp(y.1))?;
-    let hv = eig.eigenvectors.column(imin);
-    let hn = Matrix3::new(
-        hv[0], hv[1], hv[2], hv[3], hv[4], hv[5], hv[6], hv[7], hv[8],
-    );
-    let hm = ti.try_inverse()? * hn * tp;
-    (hm[(2, 2)].abs() > 1e-15).then(|| hm / hm[(2, 2)])
 }
 
 /// Saddle-point (X-corner) refinement as `cv2.cornerSubPix`: the point `q` where every
