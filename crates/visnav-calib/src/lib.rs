@@ -43,19 +43,23 @@
 #![deny(missing_docs)]
 
 pub mod board;
+pub mod coverage;
 mod error;
 pub mod homography;
 pub mod model;
 pub mod mono;
 mod solver;
 pub mod stereo;
+pub mod uncertainty;
 pub mod views;
 
 pub use board::{BoardFinder, BoardSpec, CharucoLayout, FoundBoard};
+pub use coverage::Coverage;
 pub use error::CalibError;
 pub use model::{CameraOptions, DistortionModel};
 pub use mono::{
     MonoCalibration, MonoOptions, OutlierPolicy, RejectedCorner, RejectedView, calibrate_mono,
 };
 pub use stereo::{StereoCalibration, StereoIntrinsics, StereoOptions, calibrate_stereo};
+pub use uncertainty::UncertaintyBasis;
 pub use views::{BoardPose, BoardView, Observation};

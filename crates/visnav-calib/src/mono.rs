@@ -23,6 +23,7 @@ use crate::homography::{
 };
 use crate::model::{self, CameraOptions, Layout};
 use crate::solver::{self, BlockProblem, Solution, SolverSettings, ViewLinearization};
+use crate::uncertainty::UncertaintyBasis;
 use crate::views::{BoardPose, BoardView, MIN_POINTS_PER_VIEW, check_view};
 use nalgebra::{DMatrix, DVector, Point2, Point3, SMatrix, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
@@ -164,6 +165,9 @@ pub struct MonoCalibration {
     pub iterations: usize,
     /// Corners used.
     pub corners_used: usize,
+    /// What the projection uncertainty over the image is computed from
+    /// ([`UncertaintyBasis::projection_stdev_px`]).
+    pub uncertainty: UncertaintyBasis,
 }
 
 /// The reprojection problem of one camera over many views.
@@ -545,6 +549,24 @@ fn finish(
     let cov_free = &solution.global_information_inverse * variance;
     let std_dev = problem.layout.std_devs(&cov_free, 0);
     let covariance = full_covariance(problem.layout, &cov_free, 0);
+    let uncertainty = UncertaintyBasis {
+        width: problem.width,
+        height: problem.height,
+        base: problem.base,
+        layout: problem.layout.clone(),
+        global: solution.global.clone(),
+        variance,
+        s_inv: solution.global_information_inverse.clone(),
+        views: solution
+            .local
+            .iter()
+            .zip(&solution.view_blocks)
+            .map(|(l, (e, d_inv))| {
+                let (rvec, tvec) = split_pose(l);
+                (rvec, tvec, e.clone(), *d_inv)
+            })
+            .collect(),
+    };
     MonoCalibration {
         camera,
         rms_px: (solution.cost / corners.max(1) as f64).sqrt(),
@@ -559,6 +581,7 @@ fn finish(
         rejected_views,
         iterations: solution.iterations,
         corners_used: corners,
+        uncertainty,
     }
 }
 

@@ -100,6 +100,10 @@ pub(crate) struct Solution {
     pub global_information_inverse: DMatrix<f64>,
     /// Each view's pose covariance over the residual variance.
     pub local_information_inverse: Vec<Matrix6<f64>>,
+    /// Per view, `(E_i = B_i D_i^-1, D_i^-1)` at the solution: with `S^-1` they give every
+    /// cross-covariance (`cov(g, l_i) = -S^-1 E_i`, `cov(l_i, l_j) = d_ij D_i^-1 + E_i' S^-1
+    /// E_j`, over the residual variance).
+    pub view_blocks: Vec<(DMatrix<f64>, Matrix6<f64>)>,
 }
 
 impl Solution {
@@ -238,10 +242,14 @@ fn schur_step(
 }
 
 /// Covariance (over the residual variance) of the globals and each pose, undamped.
-fn covariances(
-    a: &DMatrix<f64>,
-    blocks: &[ViewBlocks],
-) -> Result<(DMatrix<f64>, Vec<Matrix6<f64>>), CalibError> {
+/// `S^-1`, each pose's covariance and each view's `(E_i, D_i^-1)` (over the residual variance).
+struct Covariances {
+    global: DMatrix<f64>,
+    local: Vec<Matrix6<f64>>,
+    view_blocks: Vec<(DMatrix<f64>, Matrix6<f64>)>,
+}
+
+fn covariances(a: &DMatrix<f64>, blocks: &[ViewBlocks]) -> Result<Covariances, CalibError> {
     let singular = CalibError::Solver {
         why: "singular information matrix at the solution (a parameter the views do not fix)",
     };
@@ -258,17 +266,20 @@ fn covariances(
     } else {
         s.cholesky().ok_or(singular)?.inverse()
     };
-    let local = blocks
-        .iter()
-        .zip(&d_inv)
-        .map(|(blk, di)| {
-            // D^-1 + D^-1 B' S^-1 B D^-1
-            let bd = &blk.b * DMatrix::from_fn(6, 6, |i, j| di[(i, j)]);
-            let extra = bd.transpose() * &s_inv * &bd;
-            di + Matrix6::from_fn(|i, j| extra[(i, j)])
-        })
-        .collect();
-    Ok((s_inv, local))
+    let mut local = Vec::with_capacity(blocks.len());
+    let mut view_blocks = Vec::with_capacity(blocks.len());
+    for (blk, di) in blocks.iter().zip(&d_inv) {
+        // D^-1 + D^-1 B' S^-1 B D^-1
+        let e = &blk.b * DMatrix::from_fn(6, 6, |i, j| di[(i, j)]);
+        let extra = e.transpose() * &s_inv * &e;
+        local.push(di + Matrix6::from_fn(|i, j| extra[(i, j)]));
+        view_blocks.push((e, *di));
+    }
+    Ok(Covariances {
+        global: s_inv,
+        local,
+        view_blocks,
+    })
 }
 
 /// Minimises the problem's squared residuals from `global` and `local`.
@@ -327,15 +338,16 @@ pub(crate) fn solve<P: BlockProblem>(
             }
         }
     }
-    let (global_information_inverse, local_information_inverse) = covariances(&at.a, &at.blocks)?;
+    let cov = covariances(&at.a, &at.blocks)?;
     Ok(Solution {
         global,
         local,
         cost: at.cost,
         residual_count: at.count,
         iterations,
-        global_information_inverse,
-        local_information_inverse,
+        global_information_inverse: cov.global,
+        local_information_inverse: cov.local,
+        view_blocks: cov.view_blocks,
     })
 }
 
