@@ -190,3 +190,56 @@ fn stereo_on_opencvs_corners_matches_opencv() {
         assert!(wf < 1e-3, "F {fr:?} vs {fc:?}");
     }
 }
+
+/// mrcal 2.2's projection uncertainty (tools/golden/gen_calib_mrcal.py: the same corners, the
+/// same model, mean-frames at infinity) against ours over a 5 x 5 grid of pixels.
+#[test]
+fn projection_uncertainty_agrees_with_mrcal() {
+    let g = golden();
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/golden/mrcal_left_uncertainty.json"
+    );
+    let m: Value =
+        serde_json::from_str(&std::fs::read_to_string(path).expect("mrcal golden")).unwrap();
+    let opts = MonoOptions {
+        outliers: OutlierPolicy::KEEP_ALL,
+        ..MonoOptions::default()
+    };
+    let cal = calibrate_mono(&views(&g, "left_corners"), (640, 480), &opts).unwrap();
+    let mrcal_fx = m["intrinsics"][0].as_f64().unwrap();
+    assert!(
+        (cal.camera.intrinsics.fx - mrcal_fx).abs() < 1e-4,
+        "the same solution as mrcal's"
+    );
+    // mrcal scales by the residuals' RMS; we by the unbiased sigma, |r|^2 / (2N - parameters).
+    let n = 2.0 * cal.corners_used as f64;
+    let params = 9.0 + 6.0 * 13.0;
+    let dof = ((n - params) / n).sqrt();
+    let mut worst: f64 = 0.0;
+    let grid = m["uncertainty_at_infinity"].as_array().unwrap();
+    assert_eq!(grid.len(), 25);
+    for p in grid {
+        let px = f(&p["pixel"]);
+        let theirs = p["stdev_px"].as_f64().unwrap();
+        let ours = cal
+            .uncertainty
+            .projection_stdev_px(&Point2::new(px[0], px[1]), None)
+            .unwrap();
+        let ratio = ours * dof / theirs;
+        eprintln!(
+            "  ({:>3}, {:>3}): ours {ours:.4} px, mrcal {theirs:.4} px, ratio at mrcal's sigma {ratio:.5}",
+            px[0], px[1]
+        );
+        worst = worst.max((ratio - 1.0).abs());
+    }
+    eprintln!(
+        "worst relative difference from mrcal {:.4} % (sigma factor {dof:.4})",
+        worst * 100.0
+    );
+    assert!(
+        worst < 1e-5,
+        "uncertainty differs from mrcal's by {:.3} %",
+        worst * 100.0
+    );
+}
