@@ -3,11 +3,10 @@
 //! (OpenCV's before and after 4.6) is read from the markers, not assumed.
 #![allow(clippy::unwrap_used, reason = "test")]
 
-mod support;
-
 use std::sync::Arc;
 use visnav_calib::{BoardFinder, BoardSpec, CharucoLayout, MonoOptions, calibrate_mono};
 use visnav_detect::fiducial::Dictionary;
+use visnav_sim::calibration::render_board;
 use visnav_sim::patterns::charuco_texture;
 
 /// The board: 8 x 6 squares of 30 mm with 20 mm DICT_6X6_250 markers (an even number of rows,
@@ -35,16 +34,20 @@ fn board(
 
 #[test]
 fn charuco_renders_calibrate_within_three_sigma() {
-    let camera = support::camera();
+    let camera = visnav_sim::calibration::webcam();
     let (spec, texture, keypoints) = board(false);
     let size = [8.0 * 0.03, 6.0 * 0.03];
     let mut finder = BoardFinder::new(&spec).unwrap();
     let mut views = Vec::new();
     let mut corner_err2 = 0.0;
     let mut corners = 0;
-    for (i, pose) in support::poses(15, 7).iter().enumerate() {
-        let (img, truth) =
-            support::render(&camera, &texture, size, &keypoints, pose, 100 + i as u64);
+    for (i, pose) in visnav_sim::calibration::board_poses(15, 7)
+        .iter()
+        .enumerate()
+    {
+        let frame =
+            render_board(&camera, &texture, size, &keypoints, pose, 100 + i as u64).unwrap();
+        let (img, truth) = (frame.image, frame.keypoints_px);
         let Some(found) = finder.find(&img.view()).unwrap() else {
             continue;
         };
@@ -130,13 +133,17 @@ fn charuco_renders_calibrate_within_three_sigma() {
 
 #[test]
 fn the_legacy_layout_is_read_from_the_markers() {
-    let camera = support::camera();
+    let camera = visnav_sim::calibration::webcam();
     let (spec, texture, keypoints) = board(true);
     let size = [8.0 * 0.03, 6.0 * 0.03];
     let mut finder = BoardFinder::new(&spec).unwrap();
-    for (i, pose) in support::poses(3, 11).iter().enumerate() {
-        let (img, truth) =
-            support::render(&camera, &texture, size, &keypoints, pose, 200 + i as u64);
+    for (i, pose) in visnav_sim::calibration::board_poses(3, 11)
+        .iter()
+        .enumerate()
+    {
+        let frame =
+            render_board(&camera, &texture, size, &keypoints, pose, 200 + i as u64).unwrap();
+        let (img, truth) = (frame.image, frame.keypoints_px);
         let found = finder.find(&img.view()).unwrap().expect("board found");
         assert_eq!(found.layout, Some(CharucoLayout::Legacy), "view {i}");
         let worst = found

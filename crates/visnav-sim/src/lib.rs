@@ -19,6 +19,7 @@
 
 pub mod approach;
 pub mod blur;
+pub mod calibration;
 mod error;
 pub mod lander;
 pub mod led;

@@ -29,6 +29,10 @@ enum Command {
     Detect(cmd::detect::Args),
     /// Draw a fiducial marker (PNG identical to OpenCV's generateImageMarker, or SVG).
     Marker(cmd::marker::Args),
+    /// Calibrate a camera or a stereo pair from images of a chessboard or ChArUco board
+    /// (OpenCV-compatible YAML out), or compare two calibrations (`diff`).
+    #[command(subcommand)]
+    Calibrate(cmd::calibrate::Command),
     /// Read, check and convert camera calibration files (OpenCV YAML/XML, ROS camera_info).
     #[command(subcommand)]
     Camera(cmd::camera::Command),
@@ -79,6 +83,7 @@ fn main() -> std::process::ExitCode {
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Demo(args) => cmd::demo::run(&args),
+        Command::Calibrate(command) => cmd::calibrate::run(command),
         Command::Camera(command) => cmd::camera::run(command),
         Command::Detect(args) => cmd::detect::run(&args),
         Command::Marker(args) => cmd::marker::run(&args),

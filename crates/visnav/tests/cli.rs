@@ -427,3 +427,237 @@ fn track_follows_the_designated_targets_of_a_rendered_approach_per_the_contract(
     assert!(!err.contains("panicked"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Renders `n` views of the 8 x 6 ChArUco board (30 mm squares, 20 mm DICT_6X6_250 markers)
+/// seen by `visnav_sim::calibration::webcam()` into `dir` as PNG; with `rig`, also a right
+/// camera `right_from_left` away. Returns the left and right paths.
+fn render_charuco_views(
+    dir: &Path,
+    n: usize,
+    rig: Option<nalgebra::Isometry3<f64>>,
+) -> (Vec<PathBuf>, Vec<PathBuf>) {
+    use visnav_sim::calibration::{board_poses, render_board, webcam};
+    let dict = visnav_detect::fiducial::Dictionary::predefined("DICT_6X6_250").unwrap();
+    let bits: Vec<Vec<bool>> = (0..24).map(|id| dict.bits(id).unwrap()).collect();
+    let texture = std::sync::Arc::new(
+        visnav_sim::patterns::charuco_texture(8, 6, 12, 6, &bits, false).unwrap(),
+    );
+    let (mut left, mut right) = (Vec::new(), Vec::new());
+    for (i, pose) in board_poses(n, 7).iter().enumerate() {
+        let f = render_board(&webcam(), &texture, [0.24, 0.18], &[], pose, 100 + i as u64).unwrap();
+        let p = dir.join(format!("left{i:02}.png"));
+        visnav_image::io::save_u8(&p, &f.image.view()).unwrap();
+        left.push(p);
+        if let Some(r) = rig {
+            let f = render_board(
+                &webcam(),
+                &texture,
+                [0.24, 0.18],
+                &[],
+                &(r * pose),
+                300 + i as u64,
+            )
+            .unwrap();
+            let p = dir.join(format!("right{i:02}.png"));
+            visnav_image::io::save_u8(&p, &f.image.view()).unwrap();
+            right.push(p);
+        }
+    }
+    (left, right)
+}
+
+const CHARUCO_8X6: &str = "charuco:8x6:0.03:0.02:DICT_6X6_250";
+
+#[test]
+fn calibrate_mono_from_charuco_renders() {
+    let dir = tmp("calib-mono");
+    let (mut images, _) = render_charuco_views(&dir, 14, None);
+    // A corrupt image among them: a warning, and the others still calibrate.
+    let bad = dir.join("corrupt.png");
+    std::fs::write(&bad, b"\x89PNG\r\n\x1a\nnot really").unwrap();
+    images.push(bad.clone());
+    let out = dir.join("cam.yml");
+    let mut args = vec![
+        "calibrate",
+        "mono",
+        "--board",
+        CHARUCO_8X6,
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ];
+    args.extend(images.iter().map(|p| p.to_str().unwrap()));
+    let res = visnav(&args);
+    let stderr = String::from_utf8_lossy(&res.stderr).to_string();
+    let v = json(&res);
+    assert!(
+        stderr.contains("corrupt.png"),
+        "the bad image is named: {stderr}"
+    );
+    let truth = visnav_sim::calibration::webcam();
+    let k = &v["camera_matrix"];
+    let std = &v["std_dev"];
+    for (est, t, s) in [
+        (
+            k[0][0].as_f64().unwrap(),
+            truth.intrinsics.fx,
+            std["fx"].as_f64().unwrap(),
+        ),
+        (
+            k[1][1].as_f64().unwrap(),
+            truth.intrinsics.fy,
+            std["fy"].as_f64().unwrap(),
+        ),
+        (
+            k[0][2].as_f64().unwrap(),
+            truth.intrinsics.cx,
+            std["cx"].as_f64().unwrap(),
+        ),
+        (
+            k[1][2].as_f64().unwrap(),
+            truth.intrinsics.cy,
+            std["cy"].as_f64().unwrap(),
+        ),
+    ] {
+        assert!((est - t).abs() < 3.0 * s, "{est} vs truth {t} (sigma {s})");
+    }
+    assert_eq!(v["board"], CHARUCO_8X6);
+    assert_eq!(v["square_m"], 0.03);
+    let rms = v["rms_px"].as_f64().unwrap();
+    assert!(rms < 0.08, "rms {rms}");
+    assert_eq!(v["images"].as_array().unwrap().len(), 15);
+    assert!(v["images"][14]["error"].is_string());
+    // The file reads back as the report's camera, and the maps are written next to it.
+    let cam = visnav_io::read_camera(&out).unwrap();
+    assert_eq!(cam.intrinsics.fx, k[0][0].as_f64().unwrap());
+    for key in ["coverage_map", "uncertainty_map"] {
+        let p = PathBuf::from(v["files"]["maps"][key].as_str().unwrap());
+        let img = visnav_image::io::load_u8(&p).unwrap();
+        assert_eq!((img.width(), img.height()), (640, 480), "{key}");
+    }
+    let centre = v["files"]["maps"]["uncertainty_px"]["centre"]
+        .as_f64()
+        .unwrap();
+    // Measured 0.151 px (mean-frames, at infinity); the calibrated camera is 0.118 px (median)
+    // from the truth in the stereo test below: the uncertainty is honest.
+    assert!(
+        centre > 0.05 && centre < 0.17,
+        "uncertainty at the centre {centre} px"
+    );
+    // OpenCV reads the file (cv2.FileStorage), the same numbers.
+    let py = Command::new("python3")
+        .args([
+            "-c",
+            "import sys, cv2; fs = cv2.FileStorage(sys.argv[1], cv2.FILE_STORAGE_READ); k = fs.getNode('camera_matrix').mat(); d = fs.getNode('distortion_coefficients').mat(); print(repr(float(k[0,0])), repr(float(d[0,0])), int(fs.getNode('image_width').real()))",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .expect("python3 runs");
+    assert!(
+        py.status.success(),
+        "cv2 could not read it: {}",
+        String::from_utf8_lossy(&py.stderr)
+    );
+    let text = String::from_utf8_lossy(&py.stdout);
+    let f: Vec<&str> = text.split_whitespace().collect();
+    assert_eq!(f[0].parse::<f64>().unwrap(), cam.intrinsics.fx);
+    assert_eq!(f[1].parse::<f64>().unwrap(), cam.distortion.k1);
+    assert_eq!(f[2], "640");
+    // A board that does not parse: one clear line, exit code 1.
+    let res = visnav(&[
+        "calibrate",
+        "mono",
+        "--board",
+        "chessboard:9x6",
+        "--out",
+        out.to_str().unwrap(),
+        images[0].to_str().unwrap(),
+    ]);
+    assert_eq!(res.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("chessboard:COLSxROWS:SQUARE_M"), "{err}");
+}
+
+#[test]
+fn calibrate_stereo_from_charuco_renders_and_diff() {
+    let dir = tmp("calib-stereo");
+    // Right camera 6 cm to the right, turned 2 degrees about y.
+    let rig = nalgebra::Isometry3::from_parts(
+        nalgebra::Translation3::new(-0.06, 0.0, 0.0),
+        nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Vector3::y_axis(), 0.035),
+    );
+    let (left, right) = render_charuco_views(&dir, 12, Some(rig));
+    let out = dir.join("stereo.yml");
+    let mut args = vec![
+        "calibrate",
+        "stereo",
+        "--board",
+        CHARUCO_8X6,
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+        "--left",
+    ];
+    args.extend(left.iter().map(|p| p.to_str().unwrap()));
+    args.push("--right");
+    args.extend(right.iter().map(|p| p.to_str().unwrap()));
+    let v = json(&visnav(&args));
+    let t: Vec<f64> = v["T"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let t_truth = rig.translation.vector;
+    let std_t: Vec<f64> = v["std_dev"]["T_m"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    eprintln!(
+        "T {t:?} (truth {:?}), sigma {std_t:?}, rms {}",
+        t_truth.as_slice(),
+        v["rms_px"]
+    );
+    let base = v["baseline_m"].as_f64().unwrap();
+    assert!((base - 0.06).abs() < 0.0005, "baseline {base}");
+    for j in 0..3 {
+        assert!(
+            (t[j] - t_truth[j]).abs() < 3.0 * std_t[j] + 1e-5,
+            "T[{j}] {} vs {}",
+            t[j],
+            t_truth[j]
+        );
+    }
+    let s = visnav_io::read_stereo(&out).unwrap();
+    assert!((s.t - nalgebra::Vector3::new(t[0], t[1], t[2])).norm() < 1e-12);
+    // diff: a calibration against itself is 0; against the truth, a fraction of a pixel.
+    let left_yml = dir.join("left.yml");
+    visnav_io::write_camera(&left_yml, &s.left().unwrap()).unwrap();
+    let truth_yml = dir.join("truth.yml");
+    visnav_io::write_camera(&truth_yml, &visnav_sim::calibration::webcam()).unwrap();
+    let d = json(&visnav(&[
+        "calibrate",
+        "diff",
+        left_yml.to_str().unwrap(),
+        left_yml.to_str().unwrap(),
+        "--json",
+    ]));
+    assert!(d["difference_px"]["max"].as_f64().unwrap() < 1e-6);
+    let d = json(&visnav(&[
+        "calibrate",
+        "diff",
+        left_yml.to_str().unwrap(),
+        truth_yml.to_str().unwrap(),
+        "--json",
+    ]));
+    let median = d["difference_px"]["median"].as_f64().unwrap();
+    eprintln!("calibrated vs true left camera: {}", d["difference_px"]);
+    // Measured 0.118 px.
+    assert!(
+        median < 0.14,
+        "median difference from the truth {median} px"
+    );
+}
