@@ -39,6 +39,7 @@
 pub mod camera;
 mod error;
 pub mod euler;
+pub mod fisheye;
 pub mod homography;
 pub mod project;
 pub mod rectify;
@@ -51,6 +52,7 @@ pub mod undistort;
 pub use camera::{CameraModel, Distortion, Intrinsics};
 pub use error::GeomError;
 pub use euler::{EulerDecomposition, EulerZyx, euler_zyx_from_matrix};
+pub use fisheye::{FisheyeDistortion, FisheyeModel, FisheyeProjection};
 pub use homography::homography_dlt;
 pub use project::{PointProjection, PoseProjection, Projection};
 pub use rectify::{

@@ -293,3 +293,124 @@ fn rodrigues_matches_opencv() {
         );
     }
 }
+
+/// `cv2.fisheye.projectPoints` (pixels and the f, c, k, alpha columns of its Jacobian) and
+/// `cv2.fisheye.undistortPoints`, up to 80 degrees off axis.
+#[test]
+fn fisheye_matches_opencv() {
+    use visnav_geom::{FisheyeDistortion, FisheyeModel, Intrinsics};
+    let g = load("fisheye.json");
+    let mut worst_px: f64 = 0.0;
+    let mut worst_jac: f64 = 0.0;
+    let mut worst_und: f64 = 0.0;
+    let mut worst_truth: f64 = 0.0;
+    let (mut compared, mut opencv_off) = (0, 0);
+    let mut n = 0;
+    for case in g["cases"].as_array().unwrap() {
+        let c = &case["camera"];
+        let k = f64s(&c["K"]);
+        let m = FisheyeModel::new(
+            c["width"].as_u64().unwrap() as u32,
+            c["height"].as_u64().unwrap() as u32,
+            Intrinsics {
+                fx: k[0],
+                fy: k[4],
+                cx: k[2],
+                cy: k[5],
+                skew: k[1],
+            },
+            FisheyeDistortion::from_opencv(&f64s(&c["D"])).unwrap(),
+        )
+        .unwrap();
+        let alpha = c["alpha"].as_f64().unwrap();
+        let pw: Vec<Point3<f64>> = case["points_world"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| Point3::from(v3(p)))
+            .collect();
+        let pc: Vec<Point3<f64>> = case["points_camera"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| Point3::from(v3(p)))
+            .collect();
+        let ours = m
+            .project_points(&pw, &v3(&case["rvec"]), &v3(&case["tvec"]))
+            .unwrap();
+        let jac = case["jacobian"].as_array().unwrap();
+        for (i, ((a, b), q)) in ours.iter().zip(pts2(&case["pixels"])).zip(&pc).enumerate() {
+            worst_px = worst_px.max((a - b).norm());
+            let j = m.project_with_jacobians(q).unwrap().d_pixel_d_intrinsics;
+            for r in 0..2 {
+                let row = f64s(&jac[2 * i + r]);
+                // OpenCV's columns: fx fy cx cy k1..k4 (om, T) alpha; ours fx fy cx cy skew k1..k4.
+                // With skew = alpha fx: d/dfx (OpenCV, alpha fixed) = ours d/dfx + alpha d/dskew,
+                // and d/dalpha = fx d/dskew.
+                let theirs = [
+                    row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7], row[14],
+                ];
+                let mine = [
+                    j[(r, 0)] + alpha * j[(r, 4)],
+                    j[(r, 1)],
+                    j[(r, 2)],
+                    j[(r, 3)],
+                    j[(r, 5)],
+                    j[(r, 6)],
+                    j[(r, 7)],
+                    j[(r, 8)],
+                    k[0] * j[(r, 4)],
+                ];
+                for (x, y) in mine.iter().zip(theirs) {
+                    worst_jac = worst_jac.max((x - y).abs() / y.abs().max(1.0));
+                }
+            }
+            n += 1;
+        }
+        // Against OpenCV where its answer reprojects to the pixel (it converged), and against
+        // the truth everywhere.
+        for ((px, und), q) in pts2(&case["pixels"])
+            .iter()
+            .zip(pts2(&case["undistorted"]))
+            .zip(&pc)
+        {
+            let u = m.undistort_pixel(px).unwrap();
+            let truth = Point2::new(q.x / q.z, q.y / q.z);
+            worst_truth = worst_truth.max((u - truth).norm() / truth.coords.norm().max(1.0));
+            let back = m.project(&Point3::new(und.x, und.y, 1.0)).unwrap();
+            if (back - px).norm() < 1e-6 {
+                worst_und = worst_und.max((u - und).norm() / und.coords.norm().max(1.0));
+                compared += 1;
+            } else {
+                // OpenCV's fisheye.undistortPoints ignores K[0][1] (the skew): with skew 0 ours
+                // gives its answer.
+                let no_skew = FisheyeModel {
+                    intrinsics: Intrinsics {
+                        skew: 0.0,
+                        ..m.intrinsics
+                    },
+                    ..m
+                };
+                let u0 = no_skew.undistort_pixel(px).unwrap();
+                assert!(
+                    (u0 - und).norm() < 1e-9 * und.coords.norm().max(1.0),
+                    "{u0} vs {und}"
+                );
+                opencv_off += 1;
+            }
+        }
+    }
+    eprintln!(
+        "fisheye: {n} points, pixel {worst_px:.2e}, Jacobian {worst_jac:.2e} (relative), undistort vs OpenCV {worst_und:.2e} ({compared} points; {opencv_off} where OpenCV's answer does not reproject), vs truth {worst_truth:.2e}"
+    );
+    assert!(n >= 200);
+    assert!(worst_px < 1e-8, "pixels {worst_px}");
+    assert!(worst_jac < 1e-7, "Jacobian {worst_jac}");
+    assert!(worst_und < 1e-9, "undistort {worst_und}");
+    assert!(worst_truth < 1e-9, "undistort vs truth {worst_truth}");
+    assert_eq!(
+        (compared, opencv_off),
+        (100, 100),
+        "the skewed camera's points are the off ones"
+    );
+}
