@@ -91,8 +91,56 @@ def stereo(obj, lp, rp, k1, d1, k2, d2, size, flags, name):
     }
 
 
+FISHEYE_OUT = os.path.join(ROOT, "crates", "visnav-calib", "tests", "golden", "fisheye_synthetic.json")
+
+
+def fisheye_synthetic():
+    """A 1280x960 fisheye camera (about 170 degrees) sees a 9x6 board of 25 mm squares from 16
+    poses that bring corners out to 75 degrees off axis; corners are projected with
+    cv2.fisheye.projectPoints plus Gaussian noise (0.15 px, seeded), then cv2.fisheye.calibrate
+    (CALIB_RECOMPUTE_EXTRINSIC | CALIB_FIX_SKEW) calibrates from them."""
+    rng = np.random.default_rng(20261220)
+    K = np.array([[370.0, 0.0, 644.5], [0.0, 371.2, 477.0], [0.0, 0.0, 1.0]])
+    D = np.array([-0.0213, 0.0041, -0.00112, 0.00021])
+    obj = board_points().astype(np.float64)
+    centre = obj.mean(axis=0)
+    views, obj_list, img_list = [], [], []
+    while len(views) < 16:
+        rvec = rng.normal(0, 0.5, 3)
+        R, _ = cv2.Rodrigues(rvec)
+        # Board centre placed along a ray up to 65 degrees off axis, 0.15-0.4 m away.
+        th, ph = np.radians(rng.uniform(0, 65)), rng.uniform(-np.pi, np.pi)
+        d = rng.uniform(0.15, 0.4)
+        c = d * np.array([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)])
+        tvec = c - R @ centre
+        pc = (R @ obj.T).T + tvec
+        if np.any(pc[:, 2] <= 0.02) or (R @ np.array([0, 0, 1.0]))[2] > -0.2:
+            continue  # behind the camera, or the board seen from its back
+        px, _ = cv2.fisheye.projectPoints(obj.reshape(-1, 1, 3), rvec, tvec, K, D)
+        px = px.reshape(-1, 2) + rng.normal(0, 0.15, (len(obj), 2))
+        if np.any(px < 0) or np.any(px[:, 0] > 1279) or np.any(px[:, 1] > 959):
+            continue
+        views.append({"rvec": rvec.tolist(), "tvec": tvec.tolist(), "pixels": px.tolist()})
+        obj_list.append(obj.reshape(-1, 1, 3))
+        img_list.append(px.reshape(-1, 1, 2))
+    flags = cv2.fisheye.CALIB_RECOMPUTE_EXTRINSIC | cv2.fisheye.CALIB_FIX_SKEW
+    crit = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 200, 1e-12)
+    t0 = time.perf_counter()
+    rms, k, d, _, _ = cv2.fisheye.calibrate(obj_list, img_list, (1280, 960), None, None, flags=flags, criteria=crit)
+    dt = time.perf_counter() - t0
+    out = {"generator": "tools/golden/gen_calib.py", "opencv_version": cv2.__version__,
+           "image_size": [1280, 960], "noise_px": 0.15, "truth": {"K": K.reshape(-1).tolist(), "D": D.tolist()},
+           "views": views, "opencv": {"flags": "CALIB_RECOMPUTE_EXTRINSIC|CALIB_FIX_SKEW", "rms_px": rms,
+                                      "K": k.reshape(-1).tolist(), "D": d.reshape(-1).tolist(), "seconds": dt}}
+    with open(FISHEYE_OUT, "w") as f:
+        json.dump(out, f, indent=1)
+        f.write("\n")
+    print(f"fisheye: {len(views)} views, OpenCV rms {rms:.4f}, fx {k[0, 0]:.3f} (truth 370), D {d.ravel()}")
+
+
 def main():
     require_opencv("gen_calib.py")
+    fisheye_synthetic()
     cv2.setNumThreads(1)
     pairs = image_list()
     out = {"opencv_version": cv2.__version__, "generator": "tools/golden/gen_calib.py",

@@ -36,7 +36,7 @@
 //!     views.push(BoardView::from_points(&board, &px)?);
 //! }
 //! let cal = calibrate_mono(&views, (640, 480), &MonoOptions::default())?;
-//! assert!((cal.camera.intrinsics.fx - 530.0).abs() < 1e-6);
+//! assert!((cal.camera.intrinsics().fx - 530.0).abs() < 1e-6);
 //! assert!(cal.rms_px < 1e-6);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
@@ -56,7 +56,7 @@ pub mod views;
 pub use board::{BoardFinder, BoardSpec, CharucoLayout, FoundBoard};
 pub use coverage::Coverage;
 pub use error::CalibError;
-pub use model::{CameraOptions, DistortionModel};
+pub use model::{CameraOptions, DistortionModel, Lens};
 pub use mono::{
     MonoCalibration, MonoOptions, OutlierPolicy, RejectedCorner, RejectedView, calibrate_mono,
 };

@@ -6,9 +6,11 @@
 //! at their initial values (0 for distortion terms unless a guess is given).
 
 use crate::CalibError;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Matrix2x3, Point2, Point3, SMatrix};
 use serde::{Deserialize, Serialize};
-use visnav_geom::{CameraModel, Distortion, Intrinsics};
+use visnav_geom::{
+    CameraModel, Distortion, FisheyeDistortion, FisheyeModel, GeomError, Intrinsics,
+};
 
 /// Index of each parameter in the 13-vector.
 pub(crate) const FX: usize = 0;
@@ -37,6 +39,9 @@ pub enum DistortionModel {
     Standard,
     /// `k1 k2 p1 p2 k3 k4 k5 k6`: `CALIB_RATIONAL_MODEL`, 8 coefficients.
     Rational,
+    /// The fisheye model of `cv2.fisheye` ([`visnav_geom::FisheyeModel`]), `k1..k4` in the
+    /// angle. Its coefficients sit in the 13-vector's slots 5..8.
+    Fisheye,
 }
 
 /// What a calibration estimates, after `cv2.calibrateCamera`'s flags.
@@ -104,6 +109,147 @@ pub(crate) fn from_array(width: u32, height: u32, p: &[f64; 13]) -> CameraModel 
     }
 }
 
+/// A calibrated camera of either lens model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Lens {
+    /// OpenCV's standard model (`calibrateCamera`).
+    Standard(CameraModel),
+    /// OpenCV's fisheye model (`cv2.fisheye.calibrate`).
+    Fisheye(FisheyeModel),
+}
+
+/// A pixel with `d pixel / d point` and `d pixel / d (13 parameters)`.
+pub(crate) struct LensProjection {
+    pub pixel: Point2<f64>,
+    pub d_pixel_d_point: Matrix2x3<f64>,
+    pub d_pixel_d_params: SMatrix<f64, 2, 13>,
+}
+
+impl Lens {
+    /// The camera of `model` from the 13-vector (not validated, see [`from_array`]).
+    pub(crate) fn from_array(
+        model: DistortionModel,
+        width: u32,
+        height: u32,
+        p: &[f64; 13],
+    ) -> Self {
+        let cam = from_array(width, height, p);
+        match model {
+            DistortionModel::Fisheye => Self::Fisheye(FisheyeModel {
+                width,
+                height,
+                intrinsics: cam.intrinsics,
+                distortion: FisheyeDistortion {
+                    k1: p[5],
+                    k2: p[6],
+                    k3: p[7],
+                    k4: p[8],
+                },
+            }),
+            _ => Self::Standard(cam),
+        }
+    }
+
+    /// The 13-vector of this camera.
+    pub(crate) fn to_array(&self) -> [f64; 13] {
+        match self {
+            Self::Standard(c) => to_array(c),
+            Self::Fisheye(f) => {
+                let k = &f.intrinsics;
+                let d = &f.distortion;
+                [
+                    k.fx, k.fy, k.cx, k.cy, k.skew, d.k1, d.k2, d.k3, d.k4, 0.0, 0.0, 0.0, 0.0,
+                ]
+            }
+        }
+    }
+
+    /// Image `(width, height)`.
+    pub fn size(&self) -> (u32, u32) {
+        match self {
+            Self::Standard(c) => (c.width, c.height),
+            Self::Fisheye(f) => (f.width, f.height),
+        }
+    }
+
+    /// The pinhole intrinsics.
+    pub fn intrinsics(&self) -> &Intrinsics {
+        match self {
+            Self::Standard(c) => &c.intrinsics,
+            Self::Fisheye(f) => &f.intrinsics,
+        }
+    }
+
+    /// The distortion coefficients in OpenCV's order (5 or 8 for the standard model, 4 for
+    /// the fisheye).
+    pub fn distortion_opencv(&self) -> Vec<f64> {
+        match self {
+            Self::Standard(c) => c.distortion.to_opencv(),
+            Self::Fisheye(f) => f.distortion.to_opencv().to_vec(),
+        }
+    }
+
+    /// The standard-model camera, `None` for a fisheye.
+    pub fn standard(&self) -> Option<&CameraModel> {
+        match self {
+            Self::Standard(c) => Some(c),
+            Self::Fisheye(_) => None,
+        }
+    }
+
+    /// The pixel of a point in the camera frame.
+    pub fn project(&self, p: &Point3<f64>) -> Result<Point2<f64>, GeomError> {
+        match self {
+            Self::Standard(c) => c.project(p),
+            Self::Fisheye(f) => f.project(p),
+        }
+    }
+
+    /// The normalized coordinates `(X/Z, Y/Z)` of the ray through a pixel.
+    pub fn undistort_pixel(&self, px: &Point2<f64>) -> Result<Point2<f64>, GeomError> {
+        match self {
+            Self::Standard(c) => c.undistort_pixel(px),
+            Self::Fisheye(f) => f.undistort_pixel(px),
+        }
+    }
+
+    pub(crate) fn project_with_jacobians(
+        &self,
+        p: &Point3<f64>,
+    ) -> Result<LensProjection, GeomError> {
+        match self {
+            Self::Standard(c) => {
+                let j = c.project_with_jacobians(p)?;
+                Ok(LensProjection {
+                    pixel: j.pixel,
+                    d_pixel_d_point: j.d_pixel_d_point,
+                    d_pixel_d_params: j.d_pixel_d_intrinsics,
+                })
+            }
+            Self::Fisheye(f) => {
+                let j = f.project_with_jacobians(p)?;
+                let mut d = SMatrix::<f64, 2, 13>::zeros();
+                d.fixed_view_mut::<2, 9>(0, 0)
+                    .copy_from(&j.d_pixel_d_intrinsics);
+                Ok(LensProjection {
+                    pixel: j.pixel,
+                    d_pixel_d_point: j.d_pixel_d_point,
+                    d_pixel_d_params: d,
+                })
+            }
+        }
+    }
+}
+
+/// Names of the parameters in the 13-vector for `model`, for reports.
+pub fn parameter_names(model: DistortionModel) -> &'static [&'static str] {
+    match model {
+        DistortionModel::Fisheye => &["fx", "fy", "cx", "cy", "skew", "k1", "k2", "k3", "k4"],
+        DistortionModel::Rational => &PARAMETER_NAMES,
+        DistortionModel::Standard | DistortionModel::None => &PARAMETER_NAMES[..10],
+    }
+}
+
 /// The free parameters of one camera and how they enter its 13-vector.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Layout {
@@ -142,15 +288,25 @@ impl Layout {
             DistortionModel::None => &[],
             DistortionModel::Standard => &[0, 1, 2],
             DistortionModel::Rational => &[0, 1, 2, 3, 4, 5],
+            // k1..k4 in slots 5..8 (fix_radial[0..4] fixes them).
+            DistortionModel::Fisheye => &[0, 1, 2, 3],
         };
-        // k1, k2 then p1, p2 then k3..k6, in the 13-vector's order.
-        let radial_index = [K1, K1 + 1, K3, K4, K4 + 1, K4 + 2];
+        // k1, k2 then p1, p2 then k3..k6, in the 13-vector's order; fisheye k1..k4 in 5..8.
+        let radial_index = if options.distortion == DistortionModel::Fisheye {
+            [K1, K1 + 1, K1 + 2, K1 + 3, 0, 0]
+        } else {
+            [K1, K1 + 1, K3, K4, K4 + 1, K4 + 2]
+        };
         let mut distortion: Vec<usize> = radial_terms
             .iter()
             .filter(|&&i| !options.fix_radial[i])
             .map(|&i| radial_index[i])
             .collect();
-        if options.distortion != DistortionModel::None && !options.zero_tangent {
+        if matches!(
+            options.distortion,
+            DistortionModel::Standard | DistortionModel::Rational
+        ) && !options.zero_tangent
+        {
             distortion.extend([P1, P2]);
         }
         distortion.sort_unstable();

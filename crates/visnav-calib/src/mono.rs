@@ -21,13 +21,13 @@ use crate::CalibError;
 use crate::homography::{
     InitialisationOptions, homography, intrinsics_from_homographies, pose_from_homography,
 };
-use crate::model::{self, CameraOptions, Layout};
+use crate::model::{self, CameraOptions, DistortionModel, Layout, Lens};
 use crate::solver::{self, BlockProblem, Solution, SolverSettings, ViewLinearization};
 use crate::uncertainty::UncertaintyBasis;
 use crate::views::{BoardPose, BoardView, MIN_POINTS_PER_VIEW, check_view};
 use nalgebra::{DMatrix, DVector, Point2, Point3, SMatrix, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
-use visnav_geom::CameraModel;
+use visnav_geom::project::d_rotated_point_d_rvec;
 use visnav_geom::so3::matrix_from_rvec;
 
 /// How outliers are found (see the module docs).
@@ -62,8 +62,9 @@ impl Default for OutlierPolicy {
 pub struct MonoOptions {
     /// Which parameters are free.
     pub camera: CameraOptions,
-    /// `CALIB_USE_INTRINSIC_GUESS`: start from this camera instead of Zhang's closed form.
-    pub initial: Option<CameraModel>,
+    /// `CALIB_USE_INTRINSIC_GUESS`: start from this camera instead of Zhang's closed form
+    /// (of the lens model `camera.distortion` names).
+    pub initial: Option<Lens>,
     /// Outlier rejection.
     pub outliers: OutlierPolicy,
     /// Most Levenberg-Marquardt iterations per solve.
@@ -106,8 +107,26 @@ impl MonoOptions {
                 why: "must be at least 1",
             });
         }
-        if let Some(c) = &self.initial {
-            c.validate()?;
+        match (&self.initial, self.camera.distortion) {
+            (Some(Lens::Standard(c)), DistortionModel::Fisheye) => {
+                c.validate()?;
+                return Err(CalibError::InvalidOption {
+                    field: "initial",
+                    why: "a standard-model guess for a fisheye calibration",
+                });
+            }
+            (
+                Some(Lens::Fisheye(_)),
+                DistortionModel::Standard | DistortionModel::Rational | DistortionModel::None,
+            ) => {
+                return Err(CalibError::InvalidOption {
+                    field: "initial",
+                    why: "a fisheye guess for a standard-model calibration",
+                });
+            }
+            (Some(Lens::Standard(c)), _) => c.validate()?,
+            (Some(Lens::Fisheye(f)), _) => f.validate()?,
+            (None, _) => {}
         }
         Ok(())
     }
@@ -137,7 +156,7 @@ pub struct RejectedView {
 #[derive(Debug, Clone, PartialEq)]
 pub struct MonoCalibration {
     /// The camera.
-    pub camera: CameraModel,
+    pub camera: Lens,
     /// RMS reprojection error over every corner used, pixels (`calibrateCamera`'s return).
     pub rms_px: f64,
     /// Per view as given: its RMS error, `None` for a rejected view.
@@ -174,14 +193,16 @@ pub struct MonoCalibration {
 struct MonoProblem<'a> {
     width: u32,
     height: u32,
+    model: DistortionModel,
     base: [f64; 13],
     layout: &'a Layout,
     views: Vec<Vec<(Point3<f64>, Point2<f64>)>>,
 }
 
 impl MonoProblem<'_> {
-    fn camera(&self, global: &[f64]) -> CameraModel {
-        model::from_array(
+    fn camera(&self, global: &[f64]) -> Lens {
+        Lens::from_array(
+            self.model,
             self.width,
             self.height,
             &self.layout.unpack(&self.base, global),
@@ -211,16 +232,18 @@ impl BlockProblem for MonoProblem<'_> {
         let mut residuals = DVector::zeros(rows);
         let mut d_global = DMatrix::zeros(rows, self.layout.len());
         let mut d_local = DMatrix::zeros(rows, 6);
+        let rot = matrix_from_rvec(&rvec);
         for (k, (board, pixel)) in pts.iter().enumerate() {
-            let p = cam.project_with_pose_jacobians(board, &rvec, &tvec)?;
+            let p = cam.project_with_jacobians(&Point3::from(rot * board.coords + tvec))?;
             residuals[2 * k] = p.pixel.x - pixel.x;
             residuals[2 * k + 1] = p.pixel.y - pixel.y;
             self.layout
-                .scatter_jacobian(&p.d_pixel_d_intrinsics, &mut d_global, 2 * k, 0);
+                .scatter_jacobian(&p.d_pixel_d_params, &mut d_global, 2 * k, 0);
+            let d_rvec = p.d_pixel_d_point * d_rotated_point_d_rvec(&rvec, &board.coords);
             for r in 0..2 {
                 for c in 0..3 {
-                    d_local[(2 * k + r, c)] = p.d_pixel_d_rvec[(r, c)];
-                    d_local[(2 * k + r, 3 + c)] = p.d_pixel_d_tvec[(r, c)];
+                    d_local[(2 * k + r, c)] = d_rvec[(r, c)];
+                    d_local[(2 * k + r, 3 + c)] = p.d_pixel_d_point[(r, c)];
                 }
             }
         }
@@ -267,7 +290,7 @@ pub(crate) fn initialise(
     views: &[&BoardView],
     image_size: (u32, u32),
     options: &CameraOptions,
-    initial: Option<&CameraModel>,
+    initial: Option<&Lens>,
 ) -> Result<([f64; 13], Vec<Vector6<f64>>), CalibError> {
     let mut homographies = Vec::with_capacity(views.len());
     for v in views {
@@ -278,7 +301,7 @@ pub(crate) fn initialise(
         })?);
     }
     let base = match initial {
-        Some(c) => model::to_array(c),
+        Some(c) => c.to_array(),
         None => {
             let k = intrinsics_from_homographies(
                 &homographies,
@@ -303,20 +326,21 @@ pub(crate) fn initialise(
             p
         }
     };
-    let cam = model::from_array(image_size.0, image_size.1, &base);
+    let cam = Lens::from_array(options.distortion, image_size.0, image_size.1, &base);
+    let has_distortion = base[5..].iter().any(|v| *v != 0.0);
     let mut poses = Vec::with_capacity(views.len());
     for (v, h) in views.iter().zip(&homographies) {
         // With a guess the pose comes from undistorted corners, as OpenCV's initial solvePnP.
-        let pose = if initial.is_some() && !cam.distortion.is_zero() {
+        let pose = if initial.is_some() && has_distortion {
             let board: Vec<Point2<f64>> = v.observations.iter().map(|o| o.board.xy()).collect();
             let mut und = Vec::with_capacity(board.len());
             for o in &v.observations {
                 let n = cam.undistort_pixel(&o.pixel)?;
-                und.push(cam.intrinsics.pixel_from_normalized(n.x, n.y));
+                und.push(cam.intrinsics().pixel_from_normalized(n.x, n.y));
             }
-            homography(&board, &und).and_then(|hu| pose_from_homography(&hu, &cam.intrinsics))
+            homography(&board, &und).and_then(|hu| pose_from_homography(&hu, cam.intrinsics()))
         } else {
-            pose_from_homography(h, &cam.intrinsics)
+            pose_from_homography(h, cam.intrinsics())
         };
         let (rvec, tvec) = pose.ok_or(CalibError::Initialisation {
             why: "a view's pose does not follow from its homography",
@@ -369,7 +393,15 @@ pub fn calibrate_mono(
     let mut local_all = poses;
 
     loop {
-        let (problem, index) = build_problem(views, &active, &view_on, image_size, base, &layout);
+        let (problem, index) = build_problem(
+            views,
+            &active,
+            &view_on,
+            image_size,
+            options.camera.distortion,
+            base,
+            &layout,
+        );
         if index.len() < needed {
             return Err(CalibError::NotEnoughViews {
                 found: index.len(),
@@ -431,6 +463,7 @@ fn build_problem<'a>(
     active: &[Vec<bool>],
     view_on: &[bool],
     image_size: (u32, u32),
+    model: DistortionModel,
     base: [f64; 13],
     layout: &'a Layout,
 ) -> (MonoProblem<'a>, Vec<usize>) {
@@ -454,6 +487,7 @@ fn build_problem<'a>(
         MonoProblem {
             width: image_size.0,
             height: image_size.1,
+            model,
             base,
             layout,
             views: pts,
@@ -550,6 +584,7 @@ fn finish(
     let std_dev = problem.layout.std_devs(&cov_free, 0);
     let covariance = full_covariance(problem.layout, &cov_free, 0);
     let uncertainty = UncertaintyBasis {
+        model: problem.model,
         width: problem.width,
         height: problem.height,
         base: problem.base,

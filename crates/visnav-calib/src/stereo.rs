@@ -15,14 +15,13 @@
 //! `E = [T]x R` and `F = K2^-T E K1^-1`, scaled to `F[2][2] = 1`, as OpenCV returns them.
 
 use crate::CalibError;
-use crate::model::{self, CameraOptions, Layout};
+use crate::model::{CameraOptions, DistortionModel, Layout, Lens};
 use crate::mono::{
     MonoCalibration, MonoOptions, OutlierPolicy, calibrate_mono, join_pose, split_pose,
 };
 use crate::solver::{self, BlockProblem, SolverSettings, ViewLinearization};
 use crate::views::{BoardView, MIN_POINTS_PER_VIEW};
 use nalgebra::{DMatrix, DVector, Matrix3, Point2, Point3, Vector3, Vector6};
-use visnav_geom::CameraModel;
 use visnav_geom::project::d_rotated_point_d_rvec;
 use visnav_geom::so3::{matrix_from_rvec, rvec_from_matrix, skew};
 
@@ -47,9 +46,9 @@ pub struct StereoOptions {
     pub intrinsics: StereoIntrinsics,
     /// Known left camera: the guess of the left mono calibration, and with
     /// [`StereoIntrinsics::Fixed`] kept exactly.
-    pub initial_left: Option<CameraModel>,
+    pub initial_left: Option<Lens>,
     /// Known right camera, as `initial_left`.
-    pub initial_right: Option<CameraModel>,
+    pub initial_right: Option<Lens>,
     /// Outlier rejection, applied in the mono solves.
     pub outliers: OutlierPolicy,
     /// Most Levenberg-Marquardt iterations per solve.
@@ -74,9 +73,9 @@ impl Default for StereoOptions {
 #[derive(Debug, Clone, PartialEq)]
 pub struct StereoCalibration {
     /// The left camera.
-    pub left: CameraModel,
+    pub left: Lens,
     /// The right camera.
-    pub right: CameraModel,
+    pub right: Lens,
     /// Rotation `right_from_left` (OpenCV's `R`).
     pub r: Matrix3<f64>,
     /// Translation `right_from_left` (OpenCV's `T`), in the board's unit (metres).
@@ -107,6 +106,8 @@ pub struct StereoCalibration {
 
 struct StereoProblem<'a> {
     size: (u32, u32),
+    /// Each camera's lens model.
+    models: [DistortionModel; 2],
     base_left: [f64; 13],
     base_right: [f64; 13],
     /// Free parameters of each camera; `None` when held fixed.
@@ -123,7 +124,7 @@ impl StereoProblem<'_> {
         ]
     }
 
-    fn cameras(&self, global: &[f64]) -> [CameraModel; 2] {
+    fn cameras(&self, global: &[f64]) -> [Lens; 2] {
         let [nl, nr] = self.sizes();
         let left = match self.layouts[0] {
             Some(l) => l.unpack(&self.base_left, &global[..nl]),
@@ -134,8 +135,8 @@ impl StereoProblem<'_> {
             None => self.base_right,
         };
         [
-            model::from_array(self.size.0, self.size.1, &left),
-            model::from_array(self.size.0, self.size.1, &right),
+            Lens::from_array(self.models[0], self.size.0, self.size.1, &left),
+            Lens::from_array(self.models[1], self.size.0, self.size.1, &right),
         ]
     }
 
@@ -183,7 +184,7 @@ impl StereoProblem<'_> {
             residuals[row] = pj.pixel.x - pixel.x;
             residuals[row + 1] = pj.pixel.y - pixel.y;
             if let Some(l) = self.layouts[0] {
-                l.scatter_jacobian(&pj.d_pixel_d_intrinsics, &mut d_global, row, 0);
+                l.scatter_jacobian(&pj.d_pixel_d_params, &mut d_global, row, 0);
             }
             let d_rv = pj.d_pixel_d_point * d_rotated_point_d_rvec(&rv_l, &board.coords);
             put(&mut d_local, row, 0, &d_rv);
@@ -204,7 +205,7 @@ impl StereoProblem<'_> {
             residuals[row] = pj.pixel.x - pixel.x;
             residuals[row + 1] = pj.pixel.y - pixel.y;
             if let Some(l) = self.layouts[1] {
-                l.scatter_jacobian(&pj.d_pixel_d_intrinsics, &mut d_global, row, nl);
+                l.scatter_jacobian(&pj.d_pixel_d_params, &mut d_global, row, nl);
             }
             let d_rig_rv = pj.d_pixel_d_point * d_rotated_point_d_rvec(&rv_rig, &p_l);
             put(&mut d_global, row, nl + nr, &d_rig_rv);
@@ -277,7 +278,7 @@ fn mono_side(
     views: &[BoardView],
     size: (u32, u32),
     camera: &CameraOptions,
-    initial: Option<CameraModel>,
+    initial: Option<Lens>,
     options: &StereoOptions,
 ) -> Result<MonoCalibration, CalibError> {
     let mono = MonoOptions {
@@ -370,9 +371,9 @@ pub fn calibrate_stereo(
         comp(&|s| s.1.z),
     ];
     let refine = options.intrinsics == StereoIntrinsics::Refine;
-    let start = |mono: &MonoCalibration, known: Option<CameraModel>| match (refine, known) {
-        (false, Some(k)) => model::to_array(&k),
-        _ => model::to_array(&mono.camera),
+    let start = |mono: &MonoCalibration, known: Option<Lens>| match (refine, known) {
+        (false, Some(k)) => k.to_array(),
+        _ => mono.camera.to_array(),
     };
     let base_left = start(&ml, options.initial_left);
     let base_right = start(&mr, options.initial_right);
@@ -380,6 +381,7 @@ pub fn calibrate_stereo(
     let layout_r = Layout::new(&options.right, &base_right)?;
     let problem = StereoProblem {
         size: image_size,
+        models: [options.left.distortion, options.right.distortion],
         base_left,
         base_right,
         layouts: if refine {
@@ -405,10 +407,14 @@ pub fn calibrate_stereo(
     let (rv, t) = problem.rig(&sol.global);
     let r = matrix_from_rvec(&rv);
     let e = skew(&t) * r;
-    let k1i = cam_l.k().try_inverse().ok_or(CalibError::Solver {
+    let k_of = |l: &Lens| {
+        let i = l.intrinsics();
+        Matrix3::new(i.fx, i.skew, i.cx, 0.0, i.fy, i.cy, 0.0, 0.0, 1.0)
+    };
+    let k1i = k_of(&cam_l).try_inverse().ok_or(CalibError::Solver {
         why: "singular left camera matrix",
     })?;
-    let k2i = cam_r.k().try_inverse().ok_or(CalibError::Solver {
+    let k2i = k_of(&cam_r).try_inverse().ok_or(CalibError::Solver {
         why: "singular right camera matrix",
     })?;
     let mut f = k2i.transpose() * e * k1i;

@@ -31,6 +31,7 @@ use visnav_geom::so3::matrix_from_rvec;
 /// [`crate::MonoCalibration`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct UncertaintyBasis {
+    pub(crate) model: crate::DistortionModel,
     pub(crate) width: u32,
     pub(crate) height: u32,
     pub(crate) base: [f64; 13],
@@ -61,7 +62,8 @@ impl UncertaintyBasis {
         pixel: &Point2<f64>,
         range_m: Option<f64>,
     ) -> Result<Matrix2<f64>, CalibError> {
-        let cam = model::from_array(
+        let cam = model::Lens::from_array(
+            self.model,
             self.width,
             self.height,
             &self.layout.unpack(&self.base, &self.global),
@@ -82,7 +84,7 @@ impl UncertaintyBasis {
         let ng = self.layout.len();
         let mut jg = DMatrix::zeros(2, ng);
         self.layout
-            .scatter_jacobian(&proj.d_pixel_d_intrinsics, &mut jg, 0, 0);
+            .scatter_jacobian(&proj.d_pixel_d_params, &mut jg, 0, 0);
         let n = self.views.len().max(1) as f64;
         let mut w = jg.transpose();
         let mut local_part = Matrix2::zeros();

@@ -69,8 +69,8 @@ fn mono_on_opencvs_corners_matches_opencv() {
         let k = f(&cv["camera_matrix"]);
         let d = f(&cv["distortion_coefficients"]);
         let std_cv = f(&cv["std_dev_intrinsics"]);
-        let i = &cal.camera.intrinsics;
-        let dist = cal.camera.distortion.to_opencv();
+        let i = &cal.camera.intrinsics();
+        let dist = cal.camera.distortion_opencv();
         eprintln!(
             "{key}: rms {:.6} (OpenCV {cv_rms:.6}), fx {:.4} ({:.4}) fy {:.4} ({:.4}) cx {:.4} ({:.4}) cy {:.4} ({:.4}), {} iterations, {:.1} ms (OpenCV {:.1} ms, different machine load)",
             cal.rms_px,
@@ -176,7 +176,7 @@ fn stereo_on_opencvs_corners_matches_opencv() {
         let r: Vec<f64> = cal.r.transpose().as_slice().to_vec();
         let wr = matrix_close(&r, &f(&cv["R"]), 1e-6);
         let wt = matrix_close(cal.t.as_slice(), &t_cv, 1e-7);
-        let k2: Vec<f64> = cal.right.intrinsics.to_matrix_rows().to_vec();
+        let k2: Vec<f64> = cal.right.intrinsics().to_matrix_rows().to_vec();
         let wk = matrix_close(&k2, &f(&cv["K2"]), 1e-3);
         // F is defined up to scale; both are scaled to F[2][2] = 1.
         let fr: Vec<f64> = cal.f.transpose().as_slice().to_vec();
@@ -209,7 +209,7 @@ fn projection_uncertainty_agrees_with_mrcal() {
     let cal = calibrate_mono(&views(&g, "left_corners"), (640, 480), &opts).unwrap();
     let mrcal_fx = m["intrinsics"][0].as_f64().unwrap();
     assert!(
-        (cal.camera.intrinsics.fx - mrcal_fx).abs() < 1e-4,
+        (cal.camera.intrinsics().fx - mrcal_fx).abs() < 1e-4,
         "the same solution as mrcal's"
     );
     // mrcal scales by the residuals' RMS; we by the unbiased sigma, |r|^2 / (2N - parameters).

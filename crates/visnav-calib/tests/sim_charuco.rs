@@ -89,16 +89,16 @@ fn charuco_renders_calibrate_within_three_sigma() {
         camera.distortion.k3,
     ];
     let est = [
-        cal.camera.intrinsics.fx,
-        cal.camera.intrinsics.fy,
-        cal.camera.intrinsics.cx,
-        cal.camera.intrinsics.cy,
+        cal.camera.intrinsics().fx,
+        cal.camera.intrinsics().fy,
+        cal.camera.intrinsics().cx,
+        cal.camera.intrinsics().cy,
         0.0,
-        cal.camera.distortion.k1,
-        cal.camera.distortion.k2,
-        cal.camera.distortion.p1,
-        cal.camera.distortion.p2,
-        cal.camera.distortion.k3,
+        cal.camera.standard().unwrap().distortion.k1,
+        cal.camera.standard().unwrap().distortion.k2,
+        cal.camera.standard().unwrap().distortion.p1,
+        cal.camera.standard().unwrap().distortion.p2,
+        cal.camera.standard().unwrap().distortion.k3,
     ];
     eprintln!(
         "rms {:.4} px, {} corners rejected, {} views rejected",

@@ -4,7 +4,7 @@ use crate::IoError;
 use crate::filestorage::{self, Document, Format, Map, Mat, Node, Seq};
 use nalgebra::{Matrix3, Matrix3x4, Matrix4, Vector3};
 use std::path::Path;
-use visnav_geom::{CameraModel, Distortion, Intrinsics};
+use visnav_geom::{CameraModel, Distortion, FisheyeDistortion, FisheyeModel, Intrinsics};
 
 /// Keys a camera matrix is found under, in order of preference: OpenCV's calibration sample
 /// and ArUco tutorials, OpenCV's C++ parameter name, and the short name scripts often use.
@@ -43,10 +43,31 @@ pub fn camera_from_document(doc: &Document) -> Result<CameraModel, IoError> {
     camera_from_parts(doc, None)
 }
 
+/// Values of a `distortion_model` key that name the fisheye model (what VisNav writes, ROS's
+/// name, and the Kannala-Brandt name of Kalibr and others).
+const FISHEYE_NAMES: [&str; 3] = ["fisheye", "equidistant", "kannala_brandt"];
+
+/// True when the file says it holds a fisheye calibration.
+fn declares_fisheye(doc: &Document) -> bool {
+    doc.get("distortion_model")
+        .and_then(Node::as_str)
+        .is_some_and(|s| FISHEYE_NAMES.contains(&s.to_ascii_lowercase().as_str()))
+}
+
 fn camera_from_parts(
     doc: &Document,
     fallback_size: Option<(u32, u32)>,
 ) -> Result<CameraModel, IoError> {
+    if declares_fisheye(doc) {
+        return Err(IoError::InvalidCamera {
+            path: doc.path.clone(),
+            key: "distortion_model".to_owned(),
+            line: doc.line_of("distortion_model"),
+            source: visnav_geom::GeomError::UnsupportedDistortion {
+                why: "this is a fisheye calibration: read it as one (visnav_io::read_fisheye_camera)",
+            },
+        });
+    }
     let (width, height) =
         image_size(doc)?
             .or(fallback_size)
@@ -77,6 +98,64 @@ pub fn camera_to_map(camera: &CameraModel) -> Map {
         .with("image_height", camera.height)
         .with("camera_matrix", k_mat(&camera.intrinsics))
         .with("distortion_coefficients", d_mat(&camera.distortion))
+}
+
+/// Reads a fisheye calibration (`cv2.fisheye.calibrate`'s `K` and 4-coefficient `D`, under
+/// the keys [`read_camera`] accepts), from a file that says `distortion_model: fisheye` (or
+/// `equidistant`, `kannala_brandt`) or, without that key, holds exactly 4 coefficients.
+pub fn read_fisheye_camera(path: impl AsRef<Path>) -> Result<FisheyeModel, IoError> {
+    let doc = filestorage::read(path)?;
+    let (width, height) = image_size(&doc)?.ok_or_else(|| IoError::MissingKey {
+        path: doc.path.clone(),
+        key: "image_width or image_size or imageSize".to_owned(),
+    })?;
+    let (k_key, _) = doc.require_any(&CAMERA_MATRIX_KEYS)?;
+    let intrinsics = intrinsics(&doc, k_key)?;
+    let (d_key, _) = doc.require_any(&DISTORTION_KEYS)?;
+    let m = doc.mat(d_key)?;
+    let invalid = |source| IoError::InvalidCamera {
+        path: doc.path.clone(),
+        key: d_key.to_owned(),
+        line: doc.line_of(d_key),
+        source,
+    };
+    if m.dt.channels != 1 || m.data.len() != 4 {
+        return Err(shape_error(
+            &doc,
+            d_key,
+            "4 coefficients (k1..k4), one channel".to_owned(),
+            m,
+        ));
+    }
+    let distortion = FisheyeDistortion::from_opencv(&m.data).map_err(invalid)?;
+    FisheyeModel::new(width, height, intrinsics, distortion).map_err(|source| {
+        IoError::InvalidCamera {
+            path: doc.path.clone(),
+            key: k_key.to_owned(),
+            line: doc.line_of(k_key),
+            source,
+        }
+    })
+}
+
+/// The FileStorage map of a fisheye calibration: as [`camera_to_map`] with 4 coefficients and
+/// `distortion_model: fisheye`, so that no reader takes them for `k1 k2 p1 p2`.
+pub fn fisheye_to_map(camera: &FisheyeModel) -> Map {
+    Map::new()
+        .with("image_width", camera.width)
+        .with("image_height", camera.height)
+        .with("distortion_model", "fisheye")
+        .with("camera_matrix", k_mat(&camera.intrinsics))
+        .with(
+            "distortion_coefficients",
+            mat_rows(1, 4, &camera.distortion.to_opencv()),
+        )
+}
+
+/// Writes a fisheye calibration ([`fisheye_to_map`]); `.xml` paths get XML, others YAML.
+pub fn write_fisheye_camera(path: impl AsRef<Path>, camera: &FisheyeModel) -> Result<(), IoError> {
+    let path = path.as_ref();
+    filestorage::write(path, &fisheye_to_map(camera), Format::from_path(path))
 }
 
 /// Writes a mono calibration; `.xml` paths get XML, others YAML (`%YAML 1.2`, as OpenCV 5).

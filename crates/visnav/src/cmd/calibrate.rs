@@ -13,10 +13,10 @@ use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use visnav_calib::{
-    BoardFinder, BoardSpec, BoardView, CameraOptions, Coverage, DistortionModel, MonoCalibration,
-    MonoOptions, OutlierPolicy, StereoIntrinsics, StereoOptions, calibrate_mono, calibrate_stereo,
+    BoardFinder, BoardSpec, BoardView, CameraOptions, Coverage, DistortionModel, Lens,
+    MonoCalibration, MonoOptions, OutlierPolicy, StereoIntrinsics, StereoOptions, calibrate_mono,
+    calibrate_stereo,
 };
-use visnav_geom::CameraModel;
 use visnav_image::Image;
 
 /// Subcommands of `visnav calibrate`.
@@ -77,6 +77,10 @@ pub struct Common {
     /// 8 distortion coefficients (CALIB_RATIONAL_MODEL) instead of 5.
     #[arg(long)]
     rational: bool,
+    /// The fisheye model of cv2.fisheye (Kannala-Brandt, k1..k4 in the angle) for wide
+    /// lenses; the file then says `distortion_model: fisheye`.
+    #[arg(long, conflicts_with = "rational")]
+    fisheye: bool,
     /// One focal length (CALIB_FIX_ASPECT_RATIO, aspect 1).
     #[arg(long)]
     fix_aspect_ratio: bool,
@@ -100,7 +104,9 @@ impl Common {
         let mut fix_radial = [false; 6];
         fix_radial[2] = self.fix_k3;
         CameraOptions {
-            distortion: if self.rational {
+            distortion: if self.fisheye {
+                DistortionModel::Fisheye
+            } else if self.rational {
                 DistortionModel::Rational
             } else {
                 DistortionModel::Standard
@@ -215,17 +221,11 @@ fn rows3(m: &[f64; 9]) -> Value {
     json!([[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]])
 }
 
-fn std_dev_json(std: &[f64; 13], camera: &CameraModel) -> Value {
+fn std_dev_json(std: &[f64; 13], model: DistortionModel) -> Value {
     let mut map = serde_json::Map::new();
-    let n = if camera.distortion.is_rational() {
-        13
-    } else {
-        10
-    };
-    for (i, name) in visnav_calib::model::PARAMETER_NAMES
+    for (i, name) in visnav_calib::model::parameter_names(model)
         .iter()
         .enumerate()
-        .take(n)
     {
         if *name == "skew" {
             continue;
@@ -233,6 +233,25 @@ fn std_dev_json(std: &[f64; 13], camera: &CameraModel) -> Value {
         map.insert((*name).to_owned(), json!(std[i]));
     }
     Value::Object(map)
+}
+
+fn write_lens(path: &Path, lens: &Lens) -> Result<()> {
+    match lens {
+        Lens::Standard(c) => visnav_io::write_camera(path, c),
+        Lens::Fisheye(f) => visnav_io::write_fisheye_camera(path, f),
+    }
+    .with_context(|| format!("writing {}", path.display()))
+}
+
+/// A calibration file of either model (a fisheye file says so).
+fn read_lens(path: &Path) -> Result<Lens> {
+    match visnav_io::read_camera(path) {
+        Ok(c) => Ok(Lens::Standard(c)),
+        Err(e) if e.to_string().contains("fisheye calibration") => {
+            Ok(Lens::Fisheye(visnav_io::read_fisheye_camera(path)?))
+        }
+        Err(e) => Err(e.into()),
+    }
 }
 
 fn side_path(out: &Path, suffix: &str) -> PathBuf {
@@ -325,15 +344,18 @@ fn mono_json(
     found: &[Found],
     spec: &BoardSpec,
     coverage: &Coverage,
+    model: DistortionModel,
 ) -> Value {
-    let k = cal.camera.intrinsics.to_matrix_rows();
+    let k = cal.camera.intrinsics().to_matrix_rows();
+    let (w, h) = cal.camera.size();
     json!({
         "rms_px": cal.rms_px,
         "camera_matrix": rows3(&k),
-        "distortion_coefficients": cal.camera.distortion.to_opencv(),
-        "image_size": [cal.camera.width, cal.camera.height],
+        "distortion_coefficients": cal.camera.distortion_opencv(),
+        "distortion_model": if model == DistortionModel::Fisheye { "fisheye" } else { "opencv" },
+        "image_size": [w, h],
         "per_view_rms_px": cal.per_view_rms_px,
-        "std_dev": std_dev_json(&cal.std_dev, &cal.camera),
+        "std_dev": std_dev_json(&cal.std_dev, model),
         "views_used": cal.views_used.iter().map(|&i| &found[i].file).collect::<Vec<_>>(),
         "board": spec.to_spec(),
         "square_m": spec.square_m(),
@@ -421,8 +443,7 @@ fn mono(common: &Common, images: &[PathBuf]) -> Result<()> {
     let mut cal = calibrate_mono(&views, size, &options).context("calibrating")?;
     let t_cal = t1.elapsed().as_secs_f64();
     reindex(&mut cal, &index, found.len());
-    visnav_io::write_camera(&common.out, &cal.camera)
-        .with_context(|| format!("writing {}", common.out.display()))?;
+    write_lens(&common.out, &cal.camera)?;
     let coverage = Coverage::new(&all_views(&found), &cal.poses, size);
     warn_all(&coverage.warnings);
     let maps = write_maps(&common.out, &cal, &coverage, size)?;
@@ -434,7 +455,7 @@ fn mono(common: &Common, images: &[PathBuf]) -> Result<()> {
         common.out.display()
     );
     if common.json {
-        let mut report = mono_json(&cal, &found, &spec, &coverage);
+        let mut report = mono_json(&cal, &found, &spec, &coverage, options.camera.distortion);
         report["images"] = Value::Array(found.iter().map(image_json).collect());
         report["files"] = json!({"calibration": common.out, "maps": maps});
         report["seconds"] = json!({"find_boards": t_find, "calibrate": t_cal});
@@ -449,6 +470,11 @@ fn stereo(common: &Common, left: &[PathBuf], right: &[PathBuf], fix_intrinsic: b
             "{} left and {} right images: --left and --right must pair up in order",
             left.len(),
             right.len()
+        );
+    }
+    if common.fisheye {
+        bail!(
+            "--fisheye: stereo files of fisheye cameras are not written yet; calibrate each camera with `visnav calibrate mono --fisheye`"
         );
     }
     let spec = BoardSpec::parse(&common.board)?;
@@ -486,12 +512,17 @@ fn stereo(common: &Common, left: &[PathBuf], right: &[PathBuf], fix_intrinsic: b
     let t1 = Instant::now();
     let mut cal = calibrate_stereo(&lv, &rv, size, &options).context("calibrating the pair")?;
     let t_cal = t1.elapsed().as_secs_f64();
+    let (Some(left_cam), Some(right_cam)) =
+        (cal.left.standard().copied(), cal.right.standard().copied())
+    else {
+        bail!("the stereo calibration returned a fisheye camera for a standard model");
+    };
     let file = visnav_io::StereoCalibration {
         image_size: Some(size),
-        k1: cal.left.intrinsics,
-        d1: cal.left.distortion,
-        k2: cal.right.intrinsics,
-        d2: cal.right.distortion,
+        k1: left_cam.intrinsics,
+        d1: left_cam.distortion,
+        k2: right_cam.intrinsics,
+        d2: right_cam.distortion,
         r: cal.r,
         t: cal.t,
         rectification: None,
@@ -534,10 +565,10 @@ fn stereo(common: &Common, left: &[PathBuf], right: &[PathBuf], fix_intrinsic: b
         }
         let report = json!({
             "rms_px": cal.rms_px,
-            "K1": rows3(&cal.left.intrinsics.to_matrix_rows()),
-            "D1": cal.left.distortion.to_opencv(),
-            "K2": rows3(&cal.right.intrinsics.to_matrix_rows()),
-            "D2": cal.right.distortion.to_opencv(),
+            "K1": rows3(&left_cam.intrinsics.to_matrix_rows()),
+            "D1": left_cam.distortion.to_opencv(),
+            "K2": rows3(&right_cam.intrinsics.to_matrix_rows()),
+            "D2": right_cam.distortion.to_opencv(),
             "R": [[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]],
             "T": [cal.t.x, cal.t.y, cal.t.z],
             "baseline_m": cal.t.norm(),
@@ -547,16 +578,16 @@ fn stereo(common: &Common, left: &[PathBuf], right: &[PathBuf], fix_intrinsic: b
             "std_dev": {
                 "rvec": &cal.rig_std_dev[..3],
                 "T_m": &cal.rig_std_dev[3..],
-                "left": std_dev_json(&cal.left_std_dev, &cal.left),
-                "right": std_dev_json(&cal.right_std_dev, &cal.right),
+                "left": std_dev_json(&cal.left_std_dev, options.left.distortion),
+                "right": std_dev_json(&cal.right_std_dev, options.right.distortion),
             },
             "intrinsics": if fix_intrinsic { "fixed at the mono calibrations" } else { "refined jointly" },
             "board": spec.to_spec(),
             "square_m": spec.square_m(),
             "image_size": [size.0, size.1],
             "pairs_used": cal.views_used.iter().map(|&k| &fl[pairs[k]].file).collect::<Vec<_>>(),
-            "left": mono_json(&cal.left_mono, &fl, &spec, &cov_l),
-            "right": mono_json(&cal.right_mono, &fr, &spec, &cov_r),
+            "left": mono_json(&cal.left_mono, &fl, &spec, &cov_l, options.left.distortion),
+            "right": mono_json(&cal.right_mono, &fr, &spec, &cov_r, options.right.distortion),
             "images": fl.iter().chain(&fr).map(image_json).collect::<Vec<_>>(),
             "files": {"calibration": common.out, "left_maps": maps_l, "right_maps": maps_r},
             "seconds": {"find_boards": t_find, "calibrate": t_cal},
@@ -569,17 +600,14 @@ fn stereo(common: &Common, left: &[PathBuf], right: &[PathBuf], fix_intrinsic: b
 /// Projection difference of two models of one camera over a grid: each pixel of `a` is
 /// unprojected to its ray and projected with `b`.
 fn diff(a: &Path, b: &Path, as_json: bool) -> Result<()> {
-    let ca = visnav_io::read_camera(a).with_context(|| format!("reading {}", a.display()))?;
-    let cb = visnav_io::read_camera(b).with_context(|| format!("reading {}", b.display()))?;
-    if (ca.width, ca.height) != (cb.width, cb.height) {
+    let ca = read_lens(a).with_context(|| format!("reading {}", a.display()))?;
+    let cb = read_lens(b).with_context(|| format!("reading {}", b.display()))?;
+    let ((wa, ha), (wb, hb)) = (ca.size(), cb.size());
+    if (wa, ha) != (wb, hb) {
         bail!(
-            "{} is {}x{} and {} is {}x{}: not calibrations of one camera at one resolution",
+            "{} is {wa}x{ha} and {} is {wb}x{hb}: not calibrations of one camera at one resolution",
             a.display(),
-            ca.width,
-            ca.height,
             b.display(),
-            cb.width,
-            cb.height
         );
     }
     let (cols, rows) = (32usize, 24usize);
@@ -587,8 +615,8 @@ fn diff(a: &Path, b: &Path, as_json: bool) -> Result<()> {
     for r in 0..rows {
         for c in 0..cols {
             let px = nalgebra::Point2::new(
-                (c as f64 + 0.5) * f64::from(ca.width) / cols as f64 - 0.5,
-                (r as f64 + 0.5) * f64::from(ca.height) / rows as f64 - 0.5,
+                (c as f64 + 0.5) * f64::from(wa) / cols as f64 - 0.5,
+                (r as f64 + 0.5) * f64::from(ha) / rows as f64 - 0.5,
             );
             let ray = ca.undistort_pixel(&px)?;
             let q = cb.project(&nalgebra::Point3::new(ray.x, ray.y, 1.0))?;
@@ -601,14 +629,7 @@ fn diff(a: &Path, b: &Path, as_json: bool) -> Result<()> {
     sorted.sort_by(f64::total_cmp);
     let median = sorted[sorted.len() / 2];
     let map = side_path(a, "diff.png");
-    write_field_png(
-        &map,
-        (ca.width, ca.height),
-        cols,
-        rows,
-        &values,
-        max.max(1e-9),
-    )?;
+    write_field_png(&map, (wa, ha), cols, rows, &values, max.max(1e-9))?;
     if as_json {
         println!(
             "{}",

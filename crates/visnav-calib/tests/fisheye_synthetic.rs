@@ -1,0 +1,105 @@
+//! The fisheye model calibrated from synthetic corners of a known camera (tools/golden/
+//! gen_calib.py: cv2.fisheye.projectPoints plus 0.15 px noise, corners out to about 75
+//! degrees), against the truth (3 sigma) and against cv2.fisheye.calibrate on the same corners.
+#![allow(clippy::unwrap_used, clippy::expect_used, reason = "test")]
+
+use nalgebra::{Point2, Point3};
+use serde_json::Value;
+use visnav_calib::{
+    BoardView, CameraOptions, DistortionModel, Lens, MonoOptions, OutlierPolicy, calibrate_mono,
+};
+
+fn f(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn fisheye_calibration_recovers_the_camera_as_opencv_does() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/golden/fisheye_synthetic.json"
+    );
+    let g: Value = serde_json::from_str(&std::fs::read_to_string(path).expect("golden")).unwrap();
+    let board: Vec<Point3<f64>> = (0..6)
+        .flat_map(|j| (0..9).map(move |i| Point3::new(i as f64 * 0.025, j as f64 * 0.025, 0.0)))
+        .collect();
+    let views: Vec<BoardView> = g["views"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| {
+            let px: Vec<Point2<f64>> = v["pixels"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| Point2::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+                .collect();
+            BoardView::from_points(&board, &px).unwrap()
+        })
+        .collect();
+    let opts = MonoOptions {
+        camera: CameraOptions {
+            distortion: DistortionModel::Fisheye,
+            ..CameraOptions::default()
+        },
+        outliers: OutlierPolicy::KEEP_ALL,
+        ..MonoOptions::default()
+    };
+    let cal = calibrate_mono(&views, (1280, 960), &opts).unwrap();
+    let Lens::Fisheye(cam) = cal.camera else {
+        panic!("a fisheye camera back")
+    };
+    let cv = &g["opencv"];
+    let (kcv, dcv) = (f(&cv["K"]), f(&cv["D"]));
+    let (kt, dt) = (f(&g["truth"]["K"]), f(&g["truth"]["D"]));
+    let ours = [
+        cam.intrinsics.fx,
+        cam.intrinsics.fy,
+        cam.intrinsics.cx,
+        cam.intrinsics.cy,
+        cam.distortion.k1,
+        cam.distortion.k2,
+        cam.distortion.k3,
+        cam.distortion.k4,
+    ];
+    let truth = [kt[0], kt[4], kt[2], kt[5], dt[0], dt[1], dt[2], dt[3]];
+    let opencv = [
+        kcv[0], kcv[4], kcv[2], kcv[5], dcv[0], dcv[1], dcv[2], dcv[3],
+    ];
+    let slots = [0, 1, 2, 3, 5, 6, 7, 8];
+    let cv_rms = cv["rms_px"].as_f64().unwrap();
+    eprintln!(
+        "fisheye: rms {:.6} (OpenCV {cv_rms:.6}), {} iterations",
+        cal.rms_px, cal.iterations
+    );
+    let mut worst_sigma: f64 = 0.0;
+    for i in 0..8 {
+        let s = cal.std_dev[slots[i]];
+        let z = (ours[i] - truth[i]).abs() / s;
+        worst_sigma = worst_sigma.max(z);
+        eprintln!(
+            "  {:>3}: {:+.6} truth {:+.6} OpenCV {:+.6} sigma {s:.6} -> {z:.2} sigma",
+            visnav_calib::model::parameter_names(DistortionModel::Fisheye)[slots[i]],
+            ours[i],
+            truth[i],
+            opencv[i]
+        );
+        assert!(z < 3.0, "parameter {i}: {z:.2} sigma from the truth");
+        assert!(
+            (ours[i] - opencv[i]).abs() < 1e-3 * s,
+            "parameter {i}: {} vs OpenCV {} (sigma {s})",
+            ours[i],
+            opencv[i]
+        );
+    }
+    eprintln!("worst {worst_sigma:.2} sigma from the truth");
+    assert!(
+        cal.rms_px <= cv_rms + 1e-9,
+        "rms {} vs OpenCV {cv_rms}",
+        cal.rms_px
+    );
+}
