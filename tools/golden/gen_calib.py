@@ -138,9 +138,49 @@ def fisheye_synthetic():
     print(f"fisheye: {len(views)} views, OpenCV rms {rms:.4f}, fx {k[0, 0]:.3f} (truth 370), D {d.ravel()}")
 
 
+THIN_PRISM_OUT = os.path.join(ROOT, "crates", "visnav-calib", "tests", "golden", "thin_prism_synthetic.json")
+
+
+def thin_prism_synthetic():
+    """A 800x600 camera with a 12-coefficient model (rational + thin prism) sees the 9x6 board
+    from 20 poses; corners projected with cv2.projectPoints plus 0.1 px noise (seeded), then
+    calibrateCamera (CALIB_RATIONAL_MODEL | CALIB_THIN_PRISM_MODEL) from them."""
+    rng = np.random.default_rng(20261221)
+    K = np.array([[610.0, 0.0, 398.0], [0.0, 612.0, 301.0], [0.0, 0.0, 1.0]])
+    D = np.array([-0.21, 0.08, 0.0011, -0.0006, -0.01, 0.02, -0.01, 0.004, 0.0031, -0.0012, -0.0024, 0.0009])
+    obj = board_points().astype(np.float64)
+    centre = obj.mean(axis=0)
+    views, obj_list, img_list = [], [], []
+    while len(views) < 20:
+        rvec = rng.normal(0, 0.45, 3)
+        R, _ = cv2.Rodrigues(rvec)
+        c = np.array([rng.uniform(-0.12, 0.12), rng.uniform(-0.09, 0.09), rng.uniform(0.3, 0.5)])
+        tvec = c - R @ centre
+        if (R @ np.array([0, 0, 1.0]))[2] > -0.3:
+            continue
+        px, _ = cv2.projectPoints(obj.reshape(-1, 1, 3), rvec, tvec, K, D)
+        px = px.reshape(-1, 2) + rng.normal(0, 0.1, (len(obj), 2))
+        if np.any(px < 0) or np.any(px[:, 0] > 799) or np.any(px[:, 1] > 599):
+            continue
+        views.append({"pixels": px.tolist()})
+        obj_list.append(obj.astype(np.float32))
+        img_list.append(px.astype(np.float32).reshape(-1, 1, 2))
+    flags = cv2.CALIB_RATIONAL_MODEL | cv2.CALIB_THIN_PRISM_MODEL
+    res = cv2.calibrateCameraExtended(obj_list, img_list, (800, 600), None, None, flags=flags)
+    out = {"generator": "tools/golden/gen_calib.py", "opencv_version": cv2.__version__,
+           "image_size": [800, 600], "noise_px": 0.1, "truth": {"K": K.reshape(-1).tolist(), "D": D.tolist()},
+           "views": views, "opencv": {"flags": "CALIB_RATIONAL_MODEL|CALIB_THIN_PRISM_MODEL", "rms_px": res[0],
+                                      "K": res[1].reshape(-1).tolist(), "D": res[2].reshape(-1).tolist()}}
+    with open(THIN_PRISM_OUT, "w") as f:
+        json.dump(out, f, indent=1)
+        f.write("\n")
+    print(f"thin prism: OpenCV rms {res[0]:.4f}, fx {res[1][0, 0]:.3f} (truth 610)")
+
+
 def main():
     require_opencv("gen_calib.py")
     fisheye_synthetic()
+    thin_prism_synthetic()
     cv2.setNumThreads(1)
     pairs = image_list()
     out = {"opencv_version": cv2.__version__, "generator": "tools/golden/gen_calib.py",
@@ -166,6 +206,12 @@ def main():
     out["pairs_used"] = len(lp)
     out["mono_left"], k1, d1 = mono(obj, lp, size)
     out["mono_right"], k2, d2 = mono(obj, rp, size)
+    # The 8- and 12-coefficient models on the left camera.
+    for key, flags in [("mono_left_rational", cv2.CALIB_RATIONAL_MODEL),
+                       ("mono_left_thin_prism", cv2.CALIB_RATIONAL_MODEL | cv2.CALIB_THIN_PRISM_MODEL)]:
+        res = cv2.calibrateCameraExtended(obj, lp, size, None, None, flags=flags)
+        out[key] = {"flags": int(flags), "rms_px": res[0], "camera_matrix": res[1].reshape(-1).tolist(),
+                    "distortion_coefficients": res[2].reshape(-1).tolist()}
     out["stereo_fix_intrinsic"] = stereo(obj, lp, rp, k1, d1, k2, d2, size,
                                          cv2.CALIB_FIX_INTRINSIC, "CALIB_FIX_INTRINSIC")
     out["stereo_refined"] = stereo(obj, lp, rp, k1, d1, k2, d2, size,

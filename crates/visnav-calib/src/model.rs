@@ -1,6 +1,6 @@
 //! Which camera parameters a calibration estimates, and how they map to the solver's vector.
 //!
-//! The camera has the 13 parameters of `visnav_geom`'s model, in the order of
+//! The camera has the 17 parameters of `visnav_geom`'s model, in the order of
 //! [`visnav_geom::project::IntrinsicsJacobian`]: `fx fy cx cy skew k1 k2 p1 p2 k3 k4 k5 k6`.
 //! [`CameraOptions`] chooses the free ones as `cv2.calibrateCamera`'s flags do; the rest stay
 //! at their initial values (0 for distortion terms unless a guess is given).
@@ -12,7 +12,11 @@ use visnav_geom::{
     CameraModel, Distortion, FisheyeDistortion, FisheyeModel, GeomError, Intrinsics,
 };
 
-/// Index of each parameter in the 13-vector.
+/// Length of the parameter vector: `fx fy cx cy skew`, then the 12 coefficients of the
+/// standard model (`k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4`) or the fisheye's 4 in slots 5..8.
+pub const NP: usize = visnav_geom::project::CAMERA_PARAMETERS;
+
+/// Index of each parameter in the parameter vector.
 pub(crate) const FX: usize = 0;
 pub(crate) const FY: usize = 1;
 pub(crate) const CX: usize = 2;
@@ -23,10 +27,12 @@ pub(crate) const P1: usize = 7;
 pub(crate) const P2: usize = 8;
 pub(crate) const K3: usize = 9;
 pub(crate) const K4: usize = 10;
+pub(crate) const S1: usize = 13;
 
-/// Names of the 13 parameters, for reports.
-pub const PARAMETER_NAMES: [&str; 13] = [
-    "fx", "fy", "cx", "cy", "skew", "k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6",
+/// Names of the 17 parameters, for reports.
+pub const PARAMETER_NAMES: [&str; NP] = [
+    "fx", "fy", "cx", "cy", "skew", "k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6", "s1", "s2",
+    "s3", "s4",
 ];
 
 /// The distortion terms estimated, as OpenCV's coefficient counts.
@@ -39,8 +45,11 @@ pub enum DistortionModel {
     Standard,
     /// `k1 k2 p1 p2 k3 k4 k5 k6`: `CALIB_RATIONAL_MODEL`, 8 coefficients.
     Rational,
+    /// `k1 .. k6 s1 s2 s3 s4`: `CALIB_RATIONAL_MODEL | CALIB_THIN_PRISM_MODEL`, 12
+    /// coefficients.
+    ThinPrism,
     /// The fisheye model of `cv2.fisheye` ([`visnav_geom::FisheyeModel`]), `k1..k4` in the
-    /// angle. Its coefficients sit in the 13-vector's slots 5..8.
+    /// angle. Its coefficients sit in the parameter vector's slots 5..8.
     Fisheye,
 }
 
@@ -75,17 +84,18 @@ impl Default for CameraOptions {
     }
 }
 
-/// The 13 parameters of a camera as one array.
-pub(crate) fn to_array(camera: &CameraModel) -> [f64; 13] {
+/// The 17 parameters of a camera as one array.
+pub(crate) fn to_array(camera: &CameraModel) -> [f64; NP] {
     let (k, d) = (&camera.intrinsics, &camera.distortion);
     [
-        k.fx, k.fy, k.cx, k.cy, k.skew, d.k1, d.k2, d.p1, d.p2, d.k3, d.k4, d.k5, d.k6,
+        k.fx, k.fy, k.cx, k.cy, k.skew, d.k1, d.k2, d.p1, d.p2, d.k3, d.k4, d.k5, d.k6, d.s1, d.s2,
+        d.s3, d.s4,
     ]
 }
 
-/// A camera of the given size from the 13 parameters (not validated: the solver's trial
+/// A camera of the given size from the 17 parameters (not validated: the solver's trial
 /// points may be anything finite, and projection checks what it needs).
-pub(crate) fn from_array(width: u32, height: u32, p: &[f64; 13]) -> CameraModel {
+pub(crate) fn from_array(width: u32, height: u32, p: &[f64; NP]) -> CameraModel {
     CameraModel {
         width,
         height,
@@ -105,6 +115,10 @@ pub(crate) fn from_array(width: u32, height: u32, p: &[f64; 13]) -> CameraModel 
             k4: p[10],
             k5: p[11],
             k6: p[12],
+            s1: p[13],
+            s2: p[14],
+            s3: p[15],
+            s4: p[16],
         },
     }
 }
@@ -118,20 +132,20 @@ pub enum Lens {
     Fisheye(FisheyeModel),
 }
 
-/// A pixel with `d pixel / d point` and `d pixel / d (13 parameters)`.
+/// A pixel with `d pixel / d point` and `d pixel / d (17 parameters)`.
 pub(crate) struct LensProjection {
     pub pixel: Point2<f64>,
     pub d_pixel_d_point: Matrix2x3<f64>,
-    pub d_pixel_d_params: SMatrix<f64, 2, 13>,
+    pub d_pixel_d_params: SMatrix<f64, 2, NP>,
 }
 
 impl Lens {
-    /// The camera of `model` from the 13-vector (not validated, see [`from_array`]).
+    /// The camera of `model` from the parameter vector (not validated, see [`from_array`]).
     pub(crate) fn from_array(
         model: DistortionModel,
         width: u32,
         height: u32,
-        p: &[f64; 13],
+        p: &[f64; NP],
     ) -> Self {
         let cam = from_array(width, height, p);
         match model {
@@ -150,8 +164,8 @@ impl Lens {
         }
     }
 
-    /// The 13-vector of this camera.
-    pub(crate) fn to_array(&self) -> [f64; 13] {
+    /// The parameter vector of this camera.
+    pub(crate) fn to_array(&self) -> [f64; NP] {
         match self {
             Self::Standard(c) => to_array(c),
             Self::Fisheye(f) => {
@@ -159,6 +173,7 @@ impl Lens {
                 let d = &f.distortion;
                 [
                     k.fx, k.fy, k.cx, k.cy, k.skew, d.k1, d.k2, d.k3, d.k4, 0.0, 0.0, 0.0, 0.0,
+                    0.0, 0.0, 0.0, 0.0,
                 ]
             }
         }
@@ -228,7 +243,7 @@ impl Lens {
             }
             Self::Fisheye(f) => {
                 let j = f.project_with_jacobians(p)?;
-                let mut d = SMatrix::<f64, 2, 13>::zeros();
+                let mut d = SMatrix::<f64, 2, NP>::zeros();
                 d.fixed_view_mut::<2, 9>(0, 0)
                     .copy_from(&j.d_pixel_d_intrinsics);
                 Ok(LensProjection {
@@ -241,19 +256,20 @@ impl Lens {
     }
 }
 
-/// Names of the parameters in the 13-vector for `model`, for reports.
+/// Names of the parameters in the parameter vector for `model`, for reports.
 pub fn parameter_names(model: DistortionModel) -> &'static [&'static str] {
     match model {
         DistortionModel::Fisheye => &["fx", "fy", "cx", "cy", "skew", "k1", "k2", "k3", "k4"],
-        DistortionModel::Rational => &PARAMETER_NAMES,
+        DistortionModel::ThinPrism => &PARAMETER_NAMES,
+        DistortionModel::Rational => &PARAMETER_NAMES[..13],
         DistortionModel::Standard | DistortionModel::None => &PARAMETER_NAMES[..10],
     }
 }
 
-/// The free parameters of one camera and how they enter its 13-vector.
+/// The free parameters of one camera and how they enter its parameter vector.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Layout {
-    /// Indices into the 13-vector of the free parameters, in solver order.
+    /// Indices into the parameter vector of the free parameters, in solver order.
     free: Vec<usize>,
     /// `fy / fx` when the aspect ratio is fixed (then `fy` is not free and follows `fx`).
     aspect: Option<f64>,
@@ -261,7 +277,7 @@ pub(crate) struct Layout {
 
 impl Layout {
     /// The layout for `options`, with the aspect ratio taken from `initial`.
-    pub fn new(options: &CameraOptions, initial: &[f64; 13]) -> Result<Self, CalibError> {
+    pub fn new(options: &CameraOptions, initial: &[f64; NP]) -> Result<Self, CalibError> {
         let aspect = if options.fix_aspect_ratio {
             let a = initial[FY] / initial[FX];
             if !(a.is_finite() && a > 0.0) {
@@ -287,11 +303,11 @@ impl Layout {
         let radial_terms: &[usize] = match options.distortion {
             DistortionModel::None => &[],
             DistortionModel::Standard => &[0, 1, 2],
-            DistortionModel::Rational => &[0, 1, 2, 3, 4, 5],
+            DistortionModel::Rational | DistortionModel::ThinPrism => &[0, 1, 2, 3, 4, 5],
             // k1..k4 in slots 5..8 (fix_radial[0..4] fixes them).
             DistortionModel::Fisheye => &[0, 1, 2, 3],
         };
-        // k1, k2 then p1, p2 then k3..k6, in the 13-vector's order; fisheye k1..k4 in 5..8.
+        // k1, k2 then p1, p2 then k3..k6, in the parameter vector's order; fisheye k1..k4 in 5..8.
         let radial_index = if options.distortion == DistortionModel::Fisheye {
             [K1, K1 + 1, K1 + 2, K1 + 3, 0, 0]
         } else {
@@ -304,10 +320,13 @@ impl Layout {
             .collect();
         if matches!(
             options.distortion,
-            DistortionModel::Standard | DistortionModel::Rational
+            DistortionModel::Standard | DistortionModel::Rational | DistortionModel::ThinPrism
         ) && !options.zero_tangent
         {
             distortion.extend([P1, P2]);
+        }
+        if options.distortion == DistortionModel::ThinPrism {
+            distortion.extend([S1, S1 + 1, S1 + 2, S1 + 3]);
         }
         distortion.sort_unstable();
         free.extend(distortion);
@@ -320,12 +339,12 @@ impl Layout {
     }
 
     /// The free parameters' values in `full`.
-    pub fn pack(&self, full: &[f64; 13]) -> Vec<f64> {
+    pub fn pack(&self, full: &[f64; NP]) -> Vec<f64> {
         self.free.iter().map(|&i| full[i]).collect()
     }
 
     /// `base` with the free parameters set from `values`.
-    pub fn unpack(&self, base: &[f64; 13], values: &[f64]) -> [f64; 13] {
+    pub fn unpack(&self, base: &[f64; NP], values: &[f64]) -> [f64; NP] {
         let mut out = *base;
         for (&i, &v) in self.free.iter().zip(values) {
             out[i] = v;
@@ -336,11 +355,11 @@ impl Layout {
         out
     }
 
-    /// Writes `d residual / d free` into columns `col0..` of `dst` from the 13-column
+    /// Writes `d residual / d free` into columns `col0..` of `dst` from the 17-column
     /// `d residual / d parameters` block `src` (rows `row0..row0 + src rows`).
     pub fn scatter_jacobian(
         &self,
-        src: &nalgebra::SMatrix<f64, 2, 13>,
+        src: &nalgebra::SMatrix<f64, 2, NP>,
         dst: &mut DMatrix<f64>,
         row0: usize,
         col0: usize,
@@ -358,10 +377,10 @@ impl Layout {
         }
     }
 
-    /// Standard deviations of the 13 parameters from the free parameters' covariance block
+    /// Standard deviations of the 17 parameters from the free parameters' covariance block
     /// (0 for fixed ones; `fy` follows `fx` when the aspect is fixed).
-    pub fn std_devs(&self, covariance: &DMatrix<f64>, offset: usize) -> [f64; 13] {
-        let mut out = [0.0; 13];
+    pub fn std_devs(&self, covariance: &DMatrix<f64>, offset: usize) -> [f64; NP] {
+        let mut out = [0.0; NP];
         for (c, &i) in self.free.iter().enumerate() {
             out[i] = covariance[(offset + c, offset + c)].max(0.0).sqrt();
         }
@@ -371,7 +390,7 @@ impl Layout {
         out
     }
 
-    /// The 13-vector index of each free parameter.
+    /// The parameter vector index of each free parameter.
     pub fn free(&self) -> &[usize] {
         &self.free
     }
@@ -384,7 +403,8 @@ mod tests {
     #[test]
     fn opencv_default_frees_nine_parameters() {
         let init = [
-            500.0, 500.0, 320.0, 240.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+            500.0, 500.0, 320.0, 240.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+            0.0,
         ];
         let l = Layout::new(&CameraOptions::default(), &init).unwrap();
         assert_eq!(l.free(), &[FX, FY, CX, CY, K1, K1 + 1, P1, P2, K3]);

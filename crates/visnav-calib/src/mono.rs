@@ -21,6 +21,7 @@ use crate::CalibError;
 use crate::homography::{
     InitialisationOptions, homography, intrinsics_from_homographies, pose_from_homography,
 };
+use crate::model::NP;
 use crate::model::{self, CameraOptions, DistortionModel, Layout, Lens};
 use crate::solver::{self, BlockProblem, Solution, SolverSettings, ViewLinearization};
 use crate::uncertainty::UncertaintyBasis;
@@ -166,12 +167,12 @@ pub struct MonoCalibration {
     /// Per view as given: standard deviations of the pose (`rvec` then `tvec`), as
     /// `calibrateCameraExtended`'s `stdDeviationsExtrinsics`; `None` for a rejected view.
     pub pose_std_dev: Vec<Option<[f64; 6]>>,
-    /// Standard deviations of the 13 parameters (`fx fy cx cy skew k1 k2 p1 p2 k3 k4 k5 k6`),
+    /// Standard deviations of the 17 parameters (`fx fy cx cy skew k1 k2 p1 p2 k3 k4 k5 k6`),
     /// 0 for fixed ones.
-    pub std_dev: [f64; 13],
-    /// Covariance of the 13 parameters (rows and columns of fixed ones are 0), from the
+    pub std_dev: [f64; NP],
+    /// Covariance of the 17 parameters (rows and columns of fixed ones are 0), from the
     /// residual variance.
-    pub covariance: SMatrix<f64, 13, 13>,
+    pub covariance: SMatrix<f64, NP, NP>,
     /// Residual standard deviation per coordinate, pixels (`sqrt(|r|^2 / (2N - parameters))`).
     pub residual_sigma_px: f64,
     /// Indices of the views used.
@@ -194,7 +195,7 @@ struct MonoProblem<'a> {
     width: u32,
     height: u32,
     model: DistortionModel,
-    base: [f64; 13],
+    base: [f64; NP],
     layout: &'a Layout,
     views: Vec<Vec<(Point3<f64>, Point2<f64>)>>,
 }
@@ -285,13 +286,13 @@ pub(crate) fn join_pose(rvec: &Vector3<f64>, tvec: &Vector3<f64>) -> Vector6<f64
     Vector6::new(rvec.x, rvec.y, rvec.z, tvec.x, tvec.y, tvec.z)
 }
 
-/// Initial camera (13-vector) and poses by Zhang's closed form, or from the guess.
+/// Initial camera (parameter vector) and poses by Zhang's closed form, or from the guess.
 pub(crate) fn initialise(
     views: &[&BoardView],
     image_size: (u32, u32),
     options: &CameraOptions,
     initial: Option<&Lens>,
-) -> Result<([f64; 13], Vec<Vector6<f64>>), CalibError> {
+) -> Result<([f64; NP], Vec<Vector6<f64>>), CalibError> {
     let mut homographies = Vec::with_capacity(views.len());
     for v in views {
         let board: Vec<Point2<f64>> = v.observations.iter().map(|o| o.board.xy()).collect();
@@ -311,7 +312,7 @@ pub(crate) fn initialise(
                     centred_principal_point: options.fix_principal_point,
                 },
             )?;
-            let mut p = [0.0; 13];
+            let mut p = [0.0; NP];
             p[model::FX] = k.fx;
             p[model::FY] = k.fy;
             if options.fix_aspect_ratio {
@@ -383,7 +384,39 @@ pub fn calibrate_mono(
     let mut rejected_views = Vec::new();
 
     let refs: Vec<&BoardView> = views.iter().collect();
-    let (base, poses) = initialise(&refs, image_size, &options.camera, options.initial.as_ref())?;
+    let (base, poses) = if matches!(
+        options.camera.distortion,
+        DistortionModel::Rational | DistortionModel::ThinPrism
+    ) && options.initial.is_none()
+    {
+        // Continuation: the 8- and 12-coefficient models have long, curved valleys (numerator
+        // and denominator terms cancelling); started from the next simpler model's solution
+        // (5 -> 8 -> 12 coefficients) the solver reaches a lower minimum than from zero.
+        let simpler = MonoOptions {
+            camera: CameraOptions {
+                distortion: if options.camera.distortion == DistortionModel::ThinPrism {
+                    DistortionModel::Rational
+                } else {
+                    DistortionModel::Standard
+                },
+                ..options.camera
+            },
+            outliers: OutlierPolicy::KEEP_ALL,
+            ..*options
+        };
+        let first = calibrate_mono(views, image_size, &simpler)?;
+        let poses: Option<Vec<Vector6<f64>>> = first
+            .poses
+            .iter()
+            .map(|p| p.map(|p| join_pose(&p.rvec, &p.tvec)))
+            .collect();
+        let poses = poses.ok_or(CalibError::Solver {
+            why: "the 5-coefficient start lost a view",
+        })?;
+        (first.camera.to_array(), poses)
+    } else {
+        initialise(&refs, image_size, &options.camera, options.initial.as_ref())?
+    };
     let layout = Layout::new(&options.camera, &base)?;
     let settings = SolverSettings {
         max_iterations: options.max_iterations,
@@ -464,7 +497,7 @@ fn build_problem<'a>(
     view_on: &[bool],
     image_size: (u32, u32),
     model: DistortionModel,
-    base: [f64; 13],
+    base: [f64; NP],
     layout: &'a Layout,
 ) -> (MonoProblem<'a>, Vec<usize>) {
     let mut pts = Vec::new();
@@ -620,21 +653,21 @@ fn finish(
     }
 }
 
-/// The 13x13 covariance of one camera from the free parameters' block at `offset`.
+/// The 17x17 covariance of one camera from the free parameters' block at `offset`.
 pub(crate) fn full_covariance(
     layout: &Layout,
     cov_free: &DMatrix<f64>,
     offset: usize,
-) -> SMatrix<f64, 13, 13> {
-    // Each of the 13 parameters as a linear function of the free ones.
-    let mut map = SMatrix::<f64, 13, 32>::zeros();
-    let n = layout.len().min(32);
+) -> SMatrix<f64, NP, NP> {
+    // Each of the 17 parameters as a linear function of the free ones.
+    let mut map = SMatrix::<f64, NP, 40>::zeros();
+    let n = layout.len().min(40);
     for (c, &i) in layout.free().iter().enumerate().take(n) {
         map[(i, c)] = 1.0;
         if i == model::FX {
-            let mut unit = [0.0; 13];
+            let mut unit = [0.0; NP];
             unit[model::FX] = 1.0;
-            let follow = layout.unpack(&[0.0; 13], &layout.pack(&unit));
+            let follow = layout.unpack(&[0.0; NP], &layout.pack(&unit));
             map[(model::FY, c)] = follow[model::FY];
         }
     }

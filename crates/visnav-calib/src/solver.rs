@@ -227,7 +227,7 @@ fn schur_step(
     let dg = if ng == 0 {
         DVector::zeros(0)
     } else {
-        s.cholesky()?.solve(&rhs)
+        solve_scaled(&s, &rhs)?
     };
     let dl = blocks
         .iter()
@@ -239,6 +239,23 @@ fn schur_step(
         })
         .collect();
     Some((dg, dl))
+}
+
+/// Solves the symmetric positive (semi-)definite `s x = rhs` after scaling `s` to a unit
+/// diagonal (Jacobi): a focal length of 500 px and a rational term of 1e-3 differ by ten orders
+/// of magnitude in `s`, which Cholesky alone resolves poorly. LU where Cholesky fails.
+fn solve_scaled(s: &DMatrix<f64>, rhs: &DVector<f64>) -> Option<DVector<f64>> {
+    let d: DVector<f64> = s
+        .diagonal()
+        .map(|v| if v > 0.0 { 1.0 / v.sqrt() } else { 1.0 });
+    let scaled = DMatrix::from_fn(s.nrows(), s.ncols(), |i, j| s[(i, j)] * d[i] * d[j]);
+    let b = rhs.component_mul(&d);
+    let x = match scaled.clone().cholesky() {
+        Some(c) => c.solve(&b),
+        None => scaled.lu().solve(&b)?,
+    };
+    let out = x.component_mul(&d);
+    out.iter().all(|v| v.is_finite()).then_some(out)
 }
 
 /// Covariance (over the residual variance) of the globals and each pose, undamped.
@@ -264,7 +281,13 @@ fn covariances(a: &DMatrix<f64>, blocks: &[ViewBlocks]) -> Result<Covariances, C
     let s_inv = if s.nrows() == 0 {
         s.clone()
     } else {
-        s.cholesky().ok_or(singular)?.inverse()
+        // Inverted with the Jacobi scaling of `solve_scaled`: S^-1 = D (D S D)^-1 D.
+        let d: DVector<f64> = s
+            .diagonal()
+            .map(|v| if v > 0.0 { 1.0 / v.sqrt() } else { 1.0 });
+        let scaled = DMatrix::from_fn(s.nrows(), s.ncols(), |i, j| s[(i, j)] * d[i] * d[j]);
+        let inv = scaled.cholesky().ok_or(singular)?.inverse();
+        DMatrix::from_fn(s.nrows(), s.ncols(), |i, j| inv[(i, j)] * d[i] * d[j])
     };
     let mut local = Vec::with_capacity(blocks.len());
     let mut view_blocks = Vec::with_capacity(blocks.len());
@@ -295,14 +318,17 @@ pub(crate) fn solve<P: BlockProblem>(
             why: "parameter vector sizes do not match the problem",
         });
     }
+    // Marquardt's schedule: lambda / 10 after an accepted step, x 10 after a rejected one
+    // (Nielsen's smoother update was tried and took about twice the iterations here).
     let mut lambda = 1e-3;
     let mut iterations = 0;
+    let mut small_gains = 0;
     let mut at = assemble(problem, &global, &local)?;
     while iterations < settings.max_iterations {
         iterations += 1;
         let Some((dg, dl)) = schur_step(&at.a, &at.g_g, &at.blocks, lambda) else {
             lambda *= 10.0;
-            if lambda > 1e12 {
+            if lambda > 1e16 {
                 break;
             }
             continue;
@@ -327,13 +353,15 @@ pub(crate) fn solve<P: BlockProblem>(
             global = trial_g;
             local = trial_l;
             at = assemble(problem, &global, &local)?;
-            lambda = (lambda / 10.0).max(1e-15);
-            if small_gain || small_step {
+            lambda = (lambda / 10.0).max(1e-12);
+            small_gains = if small_gain { small_gains + 1 } else { 0 };
+            // Two tiny gains in a row, or no parameter moving: converged.
+            if small_gains >= 2 || small_step {
                 break;
             }
         } else {
             lambda *= 10.0;
-            if lambda > 1e12 {
+            if lambda > 1e16 {
                 break;
             }
         }

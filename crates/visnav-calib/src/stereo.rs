@@ -15,6 +15,7 @@
 //! `E = [T]x R` and `F = K2^-T E K1^-1`, scaled to `F[2][2] = 1`, as OpenCV returns them.
 
 use crate::CalibError;
+use crate::model::NP;
 use crate::model::{CameraOptions, DistortionModel, Layout, Lens};
 use crate::mono::{
     MonoCalibration, MonoOptions, OutlierPolicy, calibrate_mono, join_pose, split_pose,
@@ -90,10 +91,10 @@ pub struct StereoCalibration {
     pub per_view_rms_px: Vec<Option<[f64; 2]>>,
     /// Standard deviations of the rig: `rvec` of `R`, then `T` (metres).
     pub rig_std_dev: [f64; 6],
-    /// Standard deviations of the left camera's 13 parameters (0 for fixed ones).
-    pub left_std_dev: [f64; 13],
-    /// Standard deviations of the right camera's 13 parameters.
-    pub right_std_dev: [f64; 13],
+    /// Standard deviations of the left camera's 17 parameters (0 for fixed ones).
+    pub left_std_dev: [f64; NP],
+    /// Standard deviations of the right camera's 17 parameters.
+    pub right_std_dev: [f64; NP],
     /// The left camera's mono calibration that started it (its outliers are the stereo's).
     pub left_mono: MonoCalibration,
     /// The right camera's mono calibration.
@@ -108,8 +109,8 @@ struct StereoProblem<'a> {
     size: (u32, u32),
     /// Each camera's lens model.
     models: [DistortionModel; 2],
-    base_left: [f64; 13],
-    base_right: [f64; 13],
+    base_left: [f64; NP],
+    base_right: [f64; NP],
     /// Free parameters of each camera; `None` when held fixed.
     layouts: [Option<&'a Layout>; 2],
     left: Vec<Vec<(Point3<f64>, Point2<f64>)>>,
@@ -428,7 +429,7 @@ pub fn calibrate_stereo(
     let (left_std_dev, right_std_dev) = if refine {
         (layout_l.std_devs(&cov, 0), layout_r.std_devs(&cov, nl))
     } else {
-        ([0.0; 13], [0.0; 13])
+        ([0.0; NP], [0.0; NP])
     };
     let mut per_view_rms_px = vec![None; left.len()];
     let mut corners = 0;

@@ -22,6 +22,7 @@
 //! `Var q`, in pixels.
 
 use crate::CalibError;
+use crate::model::NP;
 use crate::model::{self, Layout};
 use nalgebra::{DMatrix, Matrix2, Matrix6, Point2, Point3, SMatrix, Vector3};
 use visnav_geom::project::d_rotated_point_d_rvec;
@@ -34,7 +35,7 @@ pub struct UncertaintyBasis {
     pub(crate) model: crate::DistortionModel,
     pub(crate) width: u32,
     pub(crate) height: u32,
-    pub(crate) base: [f64; 13],
+    pub(crate) base: [f64; NP],
     pub(crate) layout: Layout,
     pub(crate) global: Vec<f64>,
     pub(crate) variance: f64,

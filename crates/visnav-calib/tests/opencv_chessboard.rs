@@ -243,3 +243,31 @@ fn projection_uncertainty_agrees_with_mrcal() {
         worst * 100.0
     );
 }
+
+/// The 8-coefficient model (CALIB_RATIONAL_MODEL) on the left camera: our minimum is at
+/// least as low as OpenCV's on the same corners. The model is barely determined by these 13
+/// views (OpenCV's own k2 is 147, its numerator and denominator nearly cancel): the solver
+/// crawls along that valley and needs far more than the default 100 iterations to pass
+/// OpenCV's point (measured: 0.3979 px after 3000 iterations, OpenCV 0.3992 after its 30).
+#[test]
+fn rational_model_reaches_opencvs_minimum() {
+    use visnav_calib::{CameraOptions, DistortionModel};
+    let g = golden();
+    let opts = MonoOptions {
+        camera: CameraOptions {
+            distortion: DistortionModel::Rational,
+            ..CameraOptions::default()
+        },
+        outliers: OutlierPolicy::KEEP_ALL,
+        max_iterations: 3000,
+        ..MonoOptions::default()
+    };
+    let cal = calibrate_mono(&views(&g, "left_corners"), (640, 480), &opts).unwrap();
+    let cv_rms = g["mono_left_rational"]["rms_px"].as_f64().unwrap();
+    eprintln!(
+        "rational: rms {:.6} (OpenCV {cv_rms:.6}), {} iterations",
+        cal.rms_px, cal.iterations
+    );
+    assert_eq!(cal.camera.distortion_opencv().len(), 8);
+    assert!(cal.rms_px <= cv_rms + 1e-6, "{} vs {cv_rms}", cal.rms_px);
+}

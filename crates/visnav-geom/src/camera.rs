@@ -5,8 +5,8 @@
 //!
 //! ```text
 //! radial = (1 + k1 r2 + k2 r4 + k3 r6) / (1 + k4 r2 + k5 r4 + k6 r6)
-//! x'' = x radial + 2 p1 x y + p2 (r2 + 2 x^2)
-//! y'' = y radial + p1 (r2 + 2 y^2) + 2 p2 x y
+//! x'' = x radial + 2 p1 x y + p2 (r2 + 2 x^2) + s1 r2 + s2 r4
+//! y'' = y radial + p1 (r2 + 2 y^2) + 2 p2 x y + s3 r2 + s4 r4
 //! u = fx x'' + skew y'' + cx,   v = fy y'' + cy
 //! ```
 //!
@@ -30,9 +30,10 @@ pub struct Intrinsics {
     pub skew: f64,
 }
 
-/// Lens distortion in OpenCV's coefficient order `k1 k2 p1 p2 k3 k4 k5 k6`.
+/// Lens distortion in OpenCV's coefficient order `k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4`.
 ///
-/// All zero means no distortion. `k4..k6` are the rational model's denominator terms.
+/// All zero means no distortion. `k4..k6` are the rational model's denominator terms,
+/// `s1..s4` the thin-prism terms (`CALIB_THIN_PRISM_MODEL`).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Distortion {
     /// Radial, r^2.
@@ -51,6 +52,18 @@ pub struct Distortion {
     pub k5: f64,
     /// Rational denominator, r^6.
     pub k6: f64,
+    /// Thin prism, x, r^2.
+    #[serde(default)]
+    pub s1: f64,
+    /// Thin prism, x, r^4.
+    #[serde(default)]
+    pub s2: f64,
+    /// Thin prism, y, r^2.
+    #[serde(default)]
+    pub s3: f64,
+    /// Thin prism, y, r^4.
+    #[serde(default)]
+    pub s4: f64,
 }
 
 /// A calibrated camera: image size, intrinsics and distortion.
@@ -102,8 +115,8 @@ impl Intrinsics {
 impl Distortion {
     /// Distortion from an OpenCV coefficient vector of length 0, 4, 5, 8, 12 or 14.
     ///
-    /// The thin-prism (`s1..s4`, lengths 12 and 14) and tilted-sensor (`tau_x, tau_y`, length 14)
-    /// terms are not modelled: they are accepted only when zero, and rejected otherwise.
+    /// The tilted-sensor terms (`tau_x, tau_y`, length 14) are not modelled: they are accepted
+    /// only when zero, and rejected otherwise.
     pub fn from_opencv(coeffs: &[f64]) -> Result<Self, GeomError> {
         if !matches!(coeffs.len(), 0 | 4 | 5 | 8 | 12 | 14) {
             return Err(GeomError::DistortionLength { len: coeffs.len() });
@@ -113,9 +126,9 @@ impl Distortion {
                 what: "distortion coefficient",
             });
         }
-        if coeffs.iter().skip(8).any(|&v| v != 0.0) {
+        if coeffs.iter().skip(12).any(|&v| v != 0.0) {
             return Err(GeomError::UnsupportedDistortion {
-                why: "thin-prism (s1..s4) and tilt (tau) terms must be zero",
+                why: "tilted-sensor (tau_x, tau_y) terms must be zero",
             });
         }
         let at = |i: usize| coeffs.get(i).copied().unwrap_or(0.0);
@@ -128,16 +141,29 @@ impl Distortion {
             k4: at(5),
             k5: at(6),
             k6: at(7),
+            s1: at(8),
+            s2: at(9),
+            s3: at(10),
+            s4: at(11),
         })
     }
 
-    /// OpenCV coefficient vector: 5 entries, or 8 when any rational term is non-zero.
+    /// OpenCV coefficient vector: 5 entries, 8 when any rational term is non-zero, 12 when
+    /// any thin-prism term is.
     pub fn to_opencv(&self) -> Vec<f64> {
         let mut v = vec![self.k1, self.k2, self.p1, self.p2, self.k3];
-        if self.is_rational() {
+        if self.is_rational() || self.is_thin_prism() {
             v.extend([self.k4, self.k5, self.k6]);
         }
+        if self.is_thin_prism() {
+            v.extend([self.s1, self.s2, self.s3, self.s4]);
+        }
         v
+    }
+
+    /// True when any thin-prism term `s1..s4` is non-zero.
+    pub fn is_thin_prism(&self) -> bool {
+        self.s1 != 0.0 || self.s2 != 0.0 || self.s3 != 0.0 || self.s4 != 0.0
     }
 
     /// True when any of the rational denominator terms `k4..k6` is non-zero.

@@ -11,9 +11,13 @@ use crate::so3::matrix_from_rvec;
 use crate::{CameraModel, Distortion, GeomError, Intrinsics};
 use nalgebra::{Matrix2, Matrix2x3, Point2, Point3, SMatrix, Vector3};
 
-/// Jacobian of a pixel with respect to the 13 camera parameters, in the order
-/// `fx, fy, cx, cy, skew, k1, k2, p1, p2, k3, k4, k5, k6`.
-pub type IntrinsicsJacobian = SMatrix<f64, 2, 13>;
+/// Number of camera parameters of the standard model: `fx, fy, cx, cy, skew` and the 12
+/// distortion coefficients.
+pub const CAMERA_PARAMETERS: usize = 17;
+
+/// Jacobian of a pixel with respect to the 17 camera parameters, in the order
+/// `fx, fy, cx, cy, skew, k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4`.
+pub type IntrinsicsJacobian = SMatrix<f64, 2, CAMERA_PARAMETERS>;
 
 /// A projected pixel with its derivatives.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,7 +26,7 @@ pub struct Projection {
     pub pixel: Point2<f64>,
     /// `d(u, v) / d(X, Y, Z)` of the point in the camera frame.
     pub d_pixel_d_point: Matrix2x3<f64>,
-    /// `d(u, v) / d(fx, fy, cx, cy, skew, k1, k2, p1, p2, k3, k4, k5, k6)`.
+    /// `d(u, v) / d(fx, fy, cx, cy, skew, k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4)`.
     pub d_pixel_d_intrinsics: IntrinsicsJacobian,
 }
 
@@ -53,9 +57,10 @@ impl Distortion {
         let den = 1.0 + r2 * (self.k4 + r2 * (self.k5 + r2 * self.k6));
         let radial = num / den;
         let a1 = 2.0 * x * y;
+        let r4 = r2 * r2;
         (
-            x * radial + self.p1 * a1 + self.p2 * (r2 + 2.0 * x * x),
-            y * radial + self.p1 * (r2 + 2.0 * y * y) + self.p2 * a1,
+            x * radial + self.p1 * a1 + self.p2 * (r2 + 2.0 * x * x) + self.s1 * r2 + self.s2 * r4,
+            y * radial + self.p1 * (r2 + 2.0 * y * y) + self.p2 * a1 + self.s3 * r2 + self.s4 * r4,
         )
     }
 
@@ -71,12 +76,20 @@ impl Distortion {
         // d radial / d r2
         let drad = (dnum * den - num * dden) / (den * den);
         let a1 = 2.0 * x * y;
-        let xd = x * radial + self.p1 * a1 + self.p2 * (r2 + 2.0 * x * x);
-        let yd = y * radial + self.p1 * (r2 + 2.0 * y * y) + self.p2 * a1;
-        let dxdx = radial + 2.0 * x * x * drad + 2.0 * self.p1 * y + 6.0 * self.p2 * x;
-        let dxdy = 2.0 * x * y * drad + 2.0 * self.p1 * x + 2.0 * self.p2 * y;
-        let dydx = 2.0 * x * y * drad + 2.0 * self.p1 * x + 2.0 * self.p2 * y;
-        let dydy = radial + 2.0 * y * y * drad + 6.0 * self.p1 * y + 2.0 * self.p2 * x;
+        let r4 = r2 * r2;
+        let xd =
+            x * radial + self.p1 * a1 + self.p2 * (r2 + 2.0 * x * x) + self.s1 * r2 + self.s2 * r4;
+        let yd =
+            y * radial + self.p1 * (r2 + 2.0 * y * y) + self.p2 * a1 + self.s3 * r2 + self.s4 * r4;
+        // d(s1 r2 + s2 r4)/d r2 and d(s3 r2 + s4 r4)/d r2; d r2 / d x = 2x.
+        let prism_x = self.s1 + 2.0 * self.s2 * r2;
+        let prism_y = self.s3 + 2.0 * self.s4 * r2;
+        let dxdx =
+            radial + 2.0 * x * x * drad + 2.0 * self.p1 * y + 6.0 * self.p2 * x + 2.0 * x * prism_x;
+        let dxdy = 2.0 * x * y * drad + 2.0 * self.p1 * x + 2.0 * self.p2 * y + 2.0 * y * prism_x;
+        let dydx = 2.0 * x * y * drad + 2.0 * self.p1 * x + 2.0 * self.p2 * y + 2.0 * x * prism_y;
+        let dydy =
+            radial + 2.0 * y * y * drad + 6.0 * self.p1 * y + 2.0 * self.p2 * x + 2.0 * y * prism_y;
         Distorted {
             xd,
             yd,
@@ -89,9 +102,11 @@ impl Distortion {
     /// Checks that every coefficient is finite.
     pub fn validate(&self) -> Result<(), GeomError> {
         let d = self;
-        if ![d.k1, d.k2, d.p1, d.p2, d.k3, d.k4, d.k5, d.k6]
-            .iter()
-            .all(|v| v.is_finite())
+        if ![
+            d.k1, d.k2, d.p1, d.p2, d.k3, d.k4, d.k5, d.k6, d.s1, d.s2, d.s3, d.s4,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
         {
             return Err(GeomError::NonFinite {
                 what: "distortion coefficient",
@@ -212,7 +227,7 @@ impl CameraModel {
     }
 
     /// Pixel and its analytic Jacobian with respect to the point only: what a pose or
-    /// structure fit needs, without the 13 camera-parameter columns of
+    /// structure fit needs, without the 17 camera-parameter columns of
     /// [`Self::project_with_jacobians`] (about a third of its cost).
     pub fn project_with_point_jacobian(
         &self,
@@ -233,7 +248,7 @@ impl CameraModel {
         })
     }
 
-    /// Pixel and analytic Jacobians with respect to the point and the 13 camera parameters.
+    /// Pixel and analytic Jacobians with respect to the point and the 17 camera parameters.
     pub fn project_with_jacobians(
         &self,
         point_in_camera: &Point3<f64>,
@@ -261,7 +276,7 @@ impl CameraModel {
         let den = 1.0 + r2 * (d.k4 + r2 * (d.k5 + r2 * d.k6));
         let iden = 1.0 / den;
         let rad_num = num * iden * iden;
-        // d(xd, yd) / d(k1, k2, p1, p2, k3, k4, k5, k6)
+        // d(xd, yd) / d(k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4)
         let dxd = [
             x * r2 * iden,
             x * r4 * iden,
@@ -271,6 +286,10 @@ impl CameraModel {
             -x * r2 * rad_num,
             -x * r4 * rad_num,
             -x * r6 * rad_num,
+            r2,
+            r4,
+            0.0,
+            0.0,
         ];
         let dyd = [
             y * r2 * iden,
@@ -281,6 +300,10 @@ impl CameraModel {
             -y * r2 * rad_num,
             -y * r4 * rad_num,
             -y * r6 * rad_num,
+            0.0,
+            0.0,
+            r2,
+            r4,
         ];
         let mut j = IntrinsicsJacobian::zeros();
         j[(0, 0)] = xd;
@@ -288,7 +311,7 @@ impl CameraModel {
         j[(0, 2)] = 1.0;
         j[(1, 3)] = 1.0;
         j[(0, 4)] = yd;
-        for i in 0..8 {
+        for i in 0..12 {
             j[(0, 5 + i)] = k.fx * dxd[i] + k.skew * dyd[i];
             j[(1, 5 + i)] = k.fy * dyd[i];
         }
@@ -342,7 +365,7 @@ pub struct PoseProjection {
     pub d_pixel_d_tvec: Matrix2x3<f64>,
     /// `d(u, v) / d(point_in_world)`.
     pub d_pixel_d_point: Matrix2x3<f64>,
-    /// `d(u, v) / d(fx, fy, cx, cy, skew, k1, k2, p1, p2, k3, k4, k5, k6)`.
+    /// `d(u, v) / d(fx, fy, cx, cy, skew, k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4)`.
     pub d_pixel_d_intrinsics: IntrinsicsJacobian,
 }
 

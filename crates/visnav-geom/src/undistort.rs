@@ -101,8 +101,11 @@ impl Distortion {
         if !(radial.is_finite() && radial > 0.1) {
             return None;
         }
-        let dx = 2.0 * self.p1 * xd * yd + self.p2 * (r2 + 2.0 * xd * xd);
-        let dy = self.p1 * (r2 + 2.0 * yd * yd) + 2.0 * self.p2 * xd * yd;
+        let r4 = r2 * r2;
+        let dx =
+            2.0 * self.p1 * xd * yd + self.p2 * (r2 + 2.0 * xd * xd) + self.s1 * r2 + self.s2 * r4;
+        let dy =
+            self.p1 * (r2 + 2.0 * yd * yd) + 2.0 * self.p2 * xd * yd + self.s3 * r2 + self.s4 * r4;
         Some(((xd - dx) / radial, (yd - dy) / radial))
     }
 }

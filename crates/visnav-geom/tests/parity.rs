@@ -414,3 +414,56 @@ fn fisheye_matches_opencv() {
         "the skewed camera's points are the off ones"
     );
 }
+
+/// `cv2.projectPoints` with a 12-coefficient (rational + thin prism) model, its Jacobian's f, c
+/// and coefficient columns, and `cv2.undistortPoints` solved to convergence.
+#[test]
+fn thin_prism_matches_opencv() {
+    let g = load("thin_prism.json");
+    let cam = camera_json(&g["camera"]);
+    assert!(cam.distortion.is_thin_prism());
+    assert_eq!(cam.distortion.to_opencv().len(), 12);
+    let pw: Vec<Point3<f64>> = g["points_world"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| Point3::from(v3(p)))
+        .collect();
+    let pc: Vec<Point3<f64>> = g["points_camera"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| Point3::from(v3(p)))
+        .collect();
+    let ours = cam
+        .project_points(&pw, &v3(&g["rvec"]), &v3(&g["tvec"]))
+        .unwrap();
+    let jac = g["jacobian"].as_array().unwrap();
+    let (mut worst_px, mut worst_jac, mut worst_und): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for (i, ((a, b), q)) in ours.iter().zip(pts2(&g["pixels"])).zip(&pc).enumerate() {
+        worst_px = worst_px.max((a - b).norm());
+        let j = cam.project_with_jacobians(q).unwrap().d_pixel_d_intrinsics;
+        for r in 0..2 {
+            let row = f64s(&jac[2 * i + r]);
+            // OpenCV: rvec tvec fx fy cx cy k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4.
+            let mine: Vec<f64> = [0, 1, 2, 3]
+                .iter()
+                .chain(&[5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16])
+                .map(|&c| j[(r, c)])
+                .collect();
+            for (x, y) in mine.iter().zip(&row[6..]) {
+                worst_jac = worst_jac.max((x - y).abs() / y.abs().max(1.0));
+            }
+        }
+    }
+    for (px, und) in pts2(&g["pixels"]).iter().zip(pts2(&g["undistorted"])) {
+        let u = cam.undistort_pixel(px).unwrap();
+        worst_und = worst_und.max((u - und).norm());
+    }
+    eprintln!(
+        "thin prism: pixel {worst_px:.2e}, Jacobian {worst_jac:.2e}, undistort {worst_und:.2e}"
+    );
+    assert!(worst_px < 1e-8, "pixel {worst_px}");
+    assert!(worst_jac < 1e-8, "Jacobian {worst_jac}");
+    assert!(worst_und < 1e-10, "undistort {worst_und}");
+}

@@ -77,6 +77,10 @@ pub struct Common {
     /// 8 distortion coefficients (CALIB_RATIONAL_MODEL) instead of 5.
     #[arg(long)]
     rational: bool,
+    /// 12 coefficients: the rational model and the thin-prism terms s1..s4
+    /// (CALIB_RATIONAL_MODEL | CALIB_THIN_PRISM_MODEL).
+    #[arg(long, conflicts_with_all = ["rational", "fisheye"])]
+    thin_prism: bool,
     /// The fisheye model of cv2.fisheye (Kannala-Brandt, k1..k4 in the angle) for wide
     /// lenses; the file then says `distortion_model: fisheye`.
     #[arg(long, conflicts_with = "rational")]
@@ -106,6 +110,8 @@ impl Common {
         CameraOptions {
             distortion: if self.fisheye {
                 DistortionModel::Fisheye
+            } else if self.thin_prism {
+                DistortionModel::ThinPrism
             } else if self.rational {
                 DistortionModel::Rational
             } else {
@@ -221,7 +227,7 @@ fn rows3(m: &[f64; 9]) -> Value {
     json!([[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]])
 }
 
-fn std_dev_json(std: &[f64; 13], model: DistortionModel) -> Value {
+fn std_dev_json(std: &[f64; visnav_calib::model::NP], model: DistortionModel) -> Value {
     let mut map = serde_json::Map::new();
     for (i, name) in visnav_calib::model::parameter_names(model)
         .iter()

@@ -1,6 +1,6 @@
-//! The fisheye model calibrated from synthetic corners of a known camera (tools/golden/
-//! gen_calib.py: cv2.fisheye.projectPoints plus 0.15 px noise, corners out to about 75
-//! degrees), against the truth (3 sigma) and against cv2.fisheye.calibrate on the same corners.
+//! The fisheye and the 12-coefficient (thin prism) models calibrated from synthetic corners of
+//! known cameras (tools/golden/gen_calib.py: OpenCV's projection plus Gaussian noise), against
+//! the truth (3 sigma) and against OpenCV's calibration on the same corners.
 #![allow(clippy::unwrap_used, clippy::expect_used, reason = "test")]
 
 use nalgebra::{Point2, Point3};
@@ -17,17 +17,16 @@ fn f(v: &Value) -> Vec<f64> {
         .collect()
 }
 
-#[test]
-fn fisheye_calibration_recovers_the_camera_as_opencv_does() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/golden/fisheye_synthetic.json"
-    );
-    let g: Value = serde_json::from_str(&std::fs::read_to_string(path).expect("golden")).unwrap();
-    let board: Vec<Point3<f64>> = (0..6)
+fn board() -> Vec<Point3<f64>> {
+    (0..6)
         .flat_map(|j| (0..9).map(move |i| Point3::new(i as f64 * 0.025, j as f64 * 0.025, 0.0)))
-        .collect();
-    let views: Vec<BoardView> = g["views"]
+        .collect()
+}
+
+fn golden(name: &str) -> (Value, Vec<BoardView>) {
+    let path = format!("{}/tests/golden/{name}", env!("CARGO_MANIFEST_DIR"));
+    let g: Value = serde_json::from_str(&std::fs::read_to_string(path).expect("golden")).unwrap();
+    let views = g["views"]
         .as_array()
         .unwrap()
         .iter()
@@ -38,9 +37,60 @@ fn fisheye_calibration_recovers_the_camera_as_opencv_does() {
                 .iter()
                 .map(|p| Point2::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
                 .collect();
-            BoardView::from_points(&board, &px).unwrap()
+            BoardView::from_points(&board(), &px).unwrap()
         })
         .collect();
+    (g, views)
+}
+
+#[test]
+fn thin_prism_calibration_recovers_the_camera() {
+    let (g, views) = golden("thin_prism_synthetic.json");
+    let opts = MonoOptions {
+        camera: CameraOptions {
+            distortion: DistortionModel::ThinPrism,
+            ..CameraOptions::default()
+        },
+        outliers: OutlierPolicy::KEEP_ALL,
+        ..MonoOptions::default()
+    };
+    let cal = calibrate_mono(&views, (800, 600), &opts).unwrap();
+    let cam = *cal.camera.standard().unwrap();
+    let cv_rms = g["opencv"]["rms_px"].as_f64().unwrap();
+    let (kt, dt) = (f(&g["truth"]["K"]), f(&g["truth"]["D"]));
+    let d = cam.distortion.to_opencv();
+    assert_eq!(d.len(), 12);
+    eprintln!(
+        "thin prism: rms {:.6} (OpenCV {cv_rms:.6}), {} iterations",
+        cal.rms_px, cal.iterations
+    );
+    let est = [
+        cam.intrinsics.fx,
+        cam.intrinsics.fy,
+        cam.intrinsics.cx,
+        cam.intrinsics.cy,
+    ];
+    let truth = [kt[0], kt[4], kt[2], kt[5]];
+    let mut worst: f64 = 0.0;
+    for (i, (e, t)) in est.iter().zip(truth).enumerate() {
+        worst = worst.max((e - t).abs() / cal.std_dev[i]);
+    }
+    // The 12 coefficients sit in the parameter vector's slots 5..16.
+    for (j, (e, t)) in d.iter().zip(&dt).enumerate() {
+        worst = worst.max((e - t).abs() / cal.std_dev[5 + j]);
+    }
+    eprintln!("worst {worst:.2} sigma from the truth");
+    assert!(worst < 3.0, "{worst} sigma");
+    assert!(
+        cal.rms_px <= cv_rms + 1e-6,
+        "rms {} vs OpenCV {cv_rms}",
+        cal.rms_px
+    );
+}
+
+#[test]
+fn fisheye_calibration_recovers_the_camera_as_opencv_does() {
+    let (g, views) = golden("fisheye_synthetic.json");
     let opts = MonoOptions {
         camera: CameraOptions {
             distortion: DistortionModel::Fisheye,
