@@ -1,0 +1,490 @@
+//! From x-corner candidates to the board's grid: neighbours that share a chessboard edge, a
+//! grid grown from a seed by consistent step vectors, the `cols x rows` window, and OpenCV's
+//! corner order.
+
+use super::gray::Gray;
+use std::collections::{HashMap, VecDeque};
+
+/// A candidate x-corner (pixel centres at integers).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Candidate {
+    pub p: [f32; 2],
+    pub response: f32,
+}
+
+/// The gates of grid building (from [`super::ChessboardConfig`]).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct GridParams {
+    /// Nearest candidates examined as neighbours of each candidate.
+    pub nearest: usize,
+    /// Smallest grey-level step across a shared edge and between adjacent squares.
+    pub min_edge_contrast: f32,
+    /// Candidates closer than this are not neighbours, pixels.
+    pub min_spacing_px: f32,
+    /// Cosine of the largest angle between a step and the predicted grid direction.
+    pub min_step_cos: f32,
+    /// Largest ratio between a step's length and the predicted step's (and its inverse).
+    pub max_step_ratio: f32,
+    /// Seeds tried before giving up.
+    pub max_seeds: usize,
+}
+
+/// Reused buffers of grid building.
+#[derive(Debug, Default)]
+pub(super) struct GridScratch {
+    near: Vec<(f32, u32)>,
+    nbrs: Vec<[u32; 4]>,
+    n_nbrs: Vec<u8>,
+    label: Vec<Option<(i32, i32)>>,
+    steps: Vec<[[f32; 2]; 2]>,
+    tried: Vec<bool>,
+    queue: VecDeque<u32>,
+    by_label: HashMap<(i32, i32), u32>,
+    members: Vec<u32>,
+    dense: Vec<Option<u32>>,
+    order: Vec<u32>,
+}
+
+const NONE: u32 = u32::MAX;
+
+fn sub(a: [f32; 2], b: [f32; 2]) -> [f32; 2] {
+    [a[0] - b[0], a[1] - b[1]]
+}
+fn dot(a: [f32; 2], b: [f32; 2]) -> f32 {
+    a[0] * b[0] + a[1] * b[1]
+}
+fn cross(a: [f32; 2], b: [f32; 2]) -> f32 {
+    a[0] * b[1] - a[1] * b[0]
+}
+fn norm(a: [f32; 2]) -> f32 {
+    dot(a, a).sqrt()
+}
+
+/// Whether the segment `a`-`b` runs along one chessboard edge: at a quarter, half and three
+/// quarters of the way, the two points a fifth of its length to either side differ by at least
+/// `min_contrast` with the same sign, and the weakest step is at least half the strongest. A
+/// diagonal (through a square) reads equal sides; two steps along an edge line flip the sign at
+/// the corner between.
+pub(super) fn shares_edge(img: &Gray<'_>, a: [f32; 2], b: [f32; 2], min_contrast: f32) -> bool {
+    let d = sub(b, a);
+    let len = norm(d);
+    if !(len > 1.0) {
+        return false;
+    }
+    let off = (0.2 * len).clamp(1.5, 8.0) / len;
+    let n = [-d[1] * off, d[0] * off];
+    let mut lo = f32::INFINITY;
+    let mut hi = 0.0f32;
+    let mut sign = 0.0f32;
+    for f in [0.25f32, 0.5, 0.75] {
+        let p = [a[0] + f * d[0], a[1] + f * d[1]];
+        let s = img.bilinear(p[0] + n[0], p[1] + n[1]) - img.bilinear(p[0] - n[0], p[1] - n[1]);
+        if sign == 0.0 {
+            sign = s.signum();
+        }
+        if s * sign <= 0.0 {
+            return false;
+        }
+        lo = lo.min(s.abs());
+        hi = hi.max(s.abs());
+    }
+    lo >= min_contrast && lo >= 0.5 * hi
+}
+
+/// Up to four neighbours of every candidate that share an edge with it, kept only where both
+/// ends chose each other.
+fn link_neighbours(
+    img: &Gray<'_>,
+    cands: &[Candidate],
+    params: &GridParams,
+    scratch: &mut GridScratch,
+) {
+    let n = cands.len();
+    scratch.nbrs.clear();
+    scratch.nbrs.resize(n, [NONE; 4]);
+    scratch.n_nbrs.clear();
+    scratch.n_nbrs.resize(n, 0);
+    let min_d2 = params.min_spacing_px * params.min_spacing_px;
+    let cos_same = 25.0f32.to_radians().cos();
+    for (i, ci) in cands.iter().enumerate() {
+        scratch.near.clear();
+        for (j, cj) in cands.iter().enumerate() {
+            let d = sub(cj.p, ci.p);
+            let d2 = dot(d, d);
+            if j != i && d2 >= min_d2 {
+                scratch.near.push((d2, j as u32));
+            }
+        }
+        let k = params.nearest.min(scratch.near.len());
+        if k == 0 {
+            continue;
+        }
+        if k < scratch.near.len() {
+            scratch
+                .near
+                .select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0));
+            scratch.near.truncate(k);
+        }
+        scratch.near.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut chosen = [NONE; 4];
+        let mut count = 0usize;
+        for &(d2, j) in &scratch.near {
+            if count == 4 {
+                break;
+            }
+            let Some(cj) = cands.get(j as usize) else {
+                continue;
+            };
+            let d = sub(cj.p, ci.p);
+            let len = d2.sqrt();
+            let taken = chosen[..count].iter().any(|&c| {
+                cands.get(c as usize).is_some_and(|cc| {
+                    let e = sub(cc.p, ci.p);
+                    dot(e, d) > cos_same * norm(e) * len
+                })
+            });
+            if !taken && shares_edge(img, ci.p, cj.p, params.min_edge_contrast) {
+                chosen[count] = j;
+                count += 1;
+            }
+        }
+        scratch.nbrs[i] = chosen;
+    }
+    // Mutual links only.
+    for i in 0..n {
+        let mut kept = [NONE; 4];
+        let mut count = 0;
+        for &j in &scratch.nbrs[i] {
+            if j != NONE
+                && scratch
+                    .nbrs
+                    .get(j as usize)
+                    .is_some_and(|nb| nb.contains(&(i as u32)))
+            {
+                kept[count] = j;
+                count += 1;
+            }
+        }
+        scratch.n_nbrs[i] = count as u8;
+        scratch.nbrs[i] = kept;
+    }
+}
+
+/// Labels the connected grid around `seed` with integer coordinates; the labelled candidates
+/// go to `scratch.members`. Returns false if the seed has no usable pair of directions.
+fn grow(cands: &[Candidate], seed: usize, params: &GridParams, scratch: &mut GridScratch) -> bool {
+    scratch.members.clear();
+    scratch.by_label.clear();
+    scratch.queue.clear();
+    let Some(sc) = cands.get(seed) else {
+        return false;
+    };
+    let nb = scratch.nbrs[seed];
+    let Some(first) = cands.get(nb[0] as usize) else {
+        return false;
+    };
+    let eu = sub(first.p, sc.p);
+    // The other direction: the neighbour most nearly perpendicular to the first.
+    let mut ev = [-eu[1], eu[0]];
+    let mut best = 0.7f32;
+    for &j in &nb[1..] {
+        if let Some(c) = cands.get(j as usize) {
+            let d = sub(c.p, sc.p);
+            let cos = (dot(d, eu) / (norm(d) * norm(eu))).abs();
+            if cos < best {
+                best = cos;
+                ev = if cross(eu, d) > 0.0 { d } else { [-d[0], -d[1]] };
+            }
+        }
+    }
+    scratch.label[seed] = Some((0, 0));
+    scratch.steps[seed] = [eu, ev];
+    scratch.by_label.insert((0, 0), seed as u32);
+    scratch.members.push(seed as u32);
+    scratch.queue.push_back(seed as u32);
+    while let Some(a) = scratch.queue.pop_front() {
+        let a = a as usize;
+        let (Some(la), Some(ca)) = (scratch.label[a], cands.get(a)) else {
+            continue;
+        };
+        let [eu, ev] = scratch.steps[a];
+        for &b in &scratch.nbrs[a] {
+            let Some(cb) = cands.get(b as usize) else {
+                continue;
+            };
+            let d = sub(cb.p, ca.p);
+            let ld = norm(d);
+            let (nu, nv) = (norm(eu), norm(ev));
+            if !(ld > 0.0 && nu > 0.0 && nv > 0.0) {
+                continue;
+            }
+            let (cu, cv) = (dot(d, eu) / (ld * nu), dot(d, ev) / (ld * nv));
+            let (along_u, c, ratio) = if cu.abs() >= cv.abs() {
+                (true, cu, ld / nu)
+            } else {
+                (false, cv, ld / nv)
+            };
+            if c.abs() < params.min_step_cos
+                || ratio > params.max_step_ratio
+                || ratio * params.max_step_ratio < 1.0
+            {
+                continue;
+            }
+            let s = if c > 0.0 { 1 } else { -1 };
+            let lb = if along_u {
+                (la.0 + s, la.1)
+            } else {
+                (la.0, la.1 + s)
+            };
+            let bi = b as usize;
+            if scratch.label[bi].is_some() {
+                continue;
+            }
+            if scratch.by_label.contains_key(&lb) {
+                continue;
+            }
+            let sd = if s > 0 { d } else { [-d[0], -d[1]] };
+            scratch.label[bi] = Some(lb);
+            scratch.steps[bi] = if along_u { [sd, ev] } else { [eu, sd] };
+            scratch.by_label.insert(lb, b);
+            scratch.members.push(b);
+            scratch.queue.push_back(b);
+        }
+    }
+    true
+}
+
+/// Mean grey level of the cell spanned by four corners: its centre and the four points halfway
+/// from the centre to each corner.
+fn cell_value(img: &Gray<'_>, q: [[f32; 2]; 4]) -> f32 {
+    let c = [
+        (q[0][0] + q[1][0] + q[2][0] + q[3][0]) / 4.0,
+        (q[0][1] + q[1][1] + q[2][1] + q[3][1]) / 4.0,
+    ];
+    let mut s = img.bilinear(c[0], c[1]);
+    for p in q {
+        s += img.bilinear(0.5 * (c[0] + p[0]), 0.5 * (c[1] + p[1]));
+    }
+    s / 5.0
+}
+
+/// The found board: corner positions in OpenCV's order.
+pub(super) struct Board {
+    pub corners: Vec<[f32; 2]>,
+}
+
+/// Finds a complete `cols x rows` grid of candidates and orders it as OpenCV does; `None` when
+/// no seed grows one.
+pub(super) fn find_board(
+    img: &Gray<'_>,
+    cands: &[Candidate],
+    cols: usize,
+    rows: usize,
+    params: &GridParams,
+    scratch: &mut GridScratch,
+) -> Option<Board> {
+    let n = cands.len();
+    if n < cols * rows {
+        return None;
+    }
+    link_neighbours(img, cands, params, scratch);
+    scratch.label.clear();
+    scratch.label.resize(n, None);
+    scratch.steps.clear();
+    scratch.steps.resize(n, [[0.0; 2]; 2]);
+    scratch.tried.clear();
+    scratch.tried.resize(n, false);
+    // Seeds: candidates with four neighbours, strongest first (the candidates come sorted).
+    scratch.order.clear();
+    scratch
+        .order
+        .extend((0..n as u32).filter(|&i| scratch.n_nbrs[i as usize] >= 3));
+    let mut seeds_tried = 0;
+    for oi in 0..scratch.order.len() {
+        let seed = scratch.order[oi] as usize;
+        if scratch.tried[seed] {
+            continue;
+        }
+        if seeds_tried == params.max_seeds {
+            break;
+        }
+        seeds_tried += 1;
+        if !grow(cands, seed, params, scratch) {
+            continue;
+        }
+        for &m in &scratch.members {
+            scratch.tried[m as usize] = true;
+        }
+        if scratch.members.len() >= cols * rows {
+            if let Some(b) = select_window(img, cands, cols, rows, params, scratch) {
+                return Some(b);
+            }
+        }
+        // Labels are per component: clear this one's before the next seed.
+        for &m in &scratch.members {
+            scratch.label[m as usize] = None;
+        }
+    }
+    None
+}
+
+/// The complete `cols x rows` window of the labelled component with the highest summed
+/// response, checked (adjacent cells alternate dark and light) and ordered.
+fn select_window(
+    img: &Gray<'_>,
+    cands: &[Candidate],
+    cols: usize,
+    rows: usize,
+    params: &GridParams,
+    scratch: &mut GridScratch,
+) -> Option<Board> {
+    let labels: Vec<(i32, i32)> = scratch
+        .members
+        .iter()
+        .filter_map(|&m| scratch.label[m as usize])
+        .collect();
+    let i0 = labels.iter().map(|l| l.0).min()?;
+    let i1 = labels.iter().map(|l| l.0).max()?;
+    let j0 = labels.iter().map(|l| l.1).min()?;
+    let j1 = labels.iter().map(|l| l.1).max()?;
+    let (gw, gh) = ((i1 - i0 + 1) as usize, (j1 - j0 + 1) as usize);
+    if gw.saturating_mul(gh) > 16 * cands.len().max(64) {
+        return None;
+    }
+    scratch.dense.clear();
+    scratch.dense.resize(gw * gh, None);
+    for &m in &scratch.members {
+        if let Some((i, j)) = scratch.label[m as usize] {
+            scratch.dense[(j - j0) as usize * gw + (i - i0) as usize] = Some(m);
+        }
+    }
+    let dense = &scratch.dense;
+    let at = |i: usize, j: usize| dense.get(j * gw + i).copied().flatten();
+    // (window along i, window along j, transposed): rows of the pattern run along i unless
+    // transposed.
+    let mut best: Option<(f32, usize, usize, bool)> = None;
+    for transposed in [false, true] {
+        let (wi, wj) = if transposed {
+            (rows, cols)
+        } else {
+            (cols, rows)
+        };
+        if wi > gw || wj > gh {
+            continue;
+        }
+        for oj in 0..=gh - wj {
+            'off: for oi in 0..=gw - wi {
+                let mut score = 0.0;
+                for j in oj..oj + wj {
+                    for i in oi..oi + wi {
+                        match at(i, j).and_then(|m| cands.get(m as usize)) {
+                            Some(c) => score += c.response,
+                            None => continue 'off,
+                        }
+                    }
+                }
+                if best.is_none_or(|b| score > b.0) {
+                    best = Some((score, oi, oj, transposed));
+                }
+            }
+        }
+        if cols == rows {
+            break;
+        }
+    }
+    let (_, oi, oj, transposed) = best?;
+    // g[r][c]: row r, column c of the pattern (before choosing among the four flips).
+    let mut g = Vec::with_capacity(cols * rows);
+    for r in 0..rows {
+        for c in 0..cols {
+            let (i, j) = if transposed { (oi + r, oj + c) } else { (oi + c, oj + r) };
+            g.push(cands.get(at(i, j)? as usize)?.p);
+        }
+    }
+    order_board(img, &g, cols, rows, params.min_edge_contrast)
+}
+
+/// Checks that adjacent cells alternate and picks OpenCV's order among the grid's flips:
+/// `(p[cols-1] - p[0]) x (p[cols] - p[cols-1]) > 0` (rows run clockwise to the next row in image
+/// coordinates, y down), then the first corner's cell dark (the corner of a black corner
+/// square, as OpenCV starts from a corner quad), then the first row above the last.
+fn order_board(
+    img: &Gray<'_>,
+    g: &[[f32; 2]],
+    cols: usize,
+    rows: usize,
+    min_contrast: f32,
+) -> Option<Board> {
+    if cols < 2 || rows < 2 || g.len() != cols * rows {
+        return None;
+    }
+    let (cw, ch) = (cols - 1, rows - 1);
+    let p = |r: usize, c: usize| g.get(r * cols + c).copied().unwrap_or([0.0; 2]);
+    let mut cells = Vec::with_capacity(cw * ch);
+    for r in 0..ch {
+        for c in 0..cw {
+            cells.push(cell_value(
+                img,
+                [p(r, c), p(r, c + 1), p(r + 1, c + 1), p(r + 1, c)],
+            ));
+        }
+    }
+    // Dark parity: the parity whose cells are darker on average.
+    let mut sums = [0.0f32; 2];
+    let mut counts = [0.0f32; 2];
+    for r in 0..ch {
+        for c in 0..cw {
+            sums[(r + c) % 2] += cells[r * cw + c];
+            counts[(r + c) % 2] += 1.0;
+        }
+    }
+    let dark_parity = usize::from(sums[1] * counts[0] < sums[0] * counts[1]);
+    let dark = |r: usize, c: usize| (r + c) % 2 == dark_parity;
+    for r in 0..ch {
+        for c in 0..cw {
+            let v = cells[r * cw + c];
+            for (rr, cc) in [(r + 1, c), (r, c + 1)] {
+                if rr < ch && cc < cw {
+                    let u = cells[rr * cw + cc];
+                    let step = if dark(r, c) { u - v } else { v - u };
+                    if step < min_contrast {
+                        return None;
+                    }
+                }
+            }
+        }
+    }
+    let mut best: Option<(bool, bool, [bool; 2])> = None;
+    for flip in [[false, false], [false, true], [true, false], [true, true]] {
+        let q = |r: usize, c: usize| {
+            p(
+                if flip[0] { rows - 1 - r } else { r },
+                if flip[1] { cols - 1 - c } else { c },
+            )
+        };
+        let (p0, p1, p2) = (q(0, 0), q(0, cols - 1), q(1, 0));
+        if cross(sub(p1, p0), sub(p2, p1)) <= 0.0 {
+            continue;
+        }
+        let first_dark = dark(
+            if flip[0] { ch - 1 } else { 0 },
+            if flip[1] { cw - 1 } else { 0 },
+        );
+        let top_first = q(rows - 1, 0)[1] >= p0[1];
+        let key = (first_dark, top_first, flip);
+        if best.is_none_or(|b| (key.0, key.1) > (b.0, b.1)) {
+            best = Some(key);
+        }
+    }
+    let (_, _, flip) = best?;
+    let mut corners = Vec::with_capacity(cols * rows);
+    for r in 0..rows {
+        for c in 0..cols {
+            corners.push(p(
+                if flip[0] { rows - 1 - r } else { r },
+                if flip[1] { cols - 1 - c } else { c },
+            ));
+        }
+    }
+    Some(Board { corners })
+}

@@ -1,0 +1,734 @@
+//! Chessboard inner corners (issue 15): found in any orientation, at low contrast, with the
+//! outer border occluded or missing, ordered as OpenCV's `findChessboardCorners` orders them,
+//! refined to sub-pixel by an unbiased saddle-point fit.
+//!
+//! # Principal items
+//! - [`find_corners`] and [`ChessboardDetector`] (which keeps its buffers between frames):
+//!   `cols x rows` inner corners of a [`PatternSize`], or `None` when the board is not seen.
+//! - [`ChessboardConfig`] with [`Refiner`]: detection gates and the sub-pixel method,
+//!   [`SaddleConfig`] (the default) or [`SubPixConfig`] (OpenCV's `cornerSubPix`).
+//! - [`refine_saddle`] and [`corner_sub_pix`]: both refiners on given corners, so that OpenCV's
+//!   corners and ours can be compared from the same start.
+//! - [`ChessboardError`]: invalid arguments only; a missing board is `Ok(None)`.
+//!
+//! # Why corners, not quads
+//! OpenCV's classic detector binarises the image, finds the black squares as quads and links
+//! quads that touch at their corners. That needs every square's outline closed in the
+//! threshold: low contrast, blur, a shadow or an object over the border breaks quads, and a
+//! board printed without a white margin merges its outer squares with a dark background. An
+//! inner corner, where two dark and two light squares meet, is a local pattern (an x-junction)
+//! that none of these destroys: it is visible wherever its four squares are, whatever the board
+//! around it. So this detector works on x-corners, as libcbdetect (Geiger, Moosmann, Car and
+//! Schuster, "Automatic camera and range sensor calibration using a single shot", ICRA 2012)
+//! and OpenCV's own `findChessboardCornersSB` (Duda and Frese, BMVC 2018) do:
+//!
+//! 1. **Response** ([`response`](self) module): the ChESS detector (Bennett and Lasenby, "ChESS
+//!    -- Quick and robust detection of chess-board features", CVIU 118, 2014) on a ring of 16
+//!    samples, `R = SR - DR - 16 MR` (sum, difference and mean responses, derived there). It is
+//!    near zero on edges, blobs and flat ground and about `8 x contrast` on an x-corner at any
+//!    rotation, in one pass of integer arithmetic; Geiger's correlation with oriented
+//!    prototypes at several scales costs many filters for the same decision.
+//! 2. **Candidates**: local maxima of `R` above [`ChessboardConfig::min_response`], at most
+//!    [`ChessboardConfig::max_candidates`], strongest first.
+//! 3. **Neighbours** ([`grid`](self) module): two candidates are grid neighbours when the
+//!    segment between them runs along one chessboard edge, tested directly: at 1/4, 1/2 and
+//!    3/4 of the segment, the points a fifth of its length to either side differ by at least
+//!    [`ChessboardConfig::min_edge_contrast`] with one sign. A diagonal pair reads one square on
+//!    both sides, a pair two steps apart flips the sign at the corner between, and clutter
+//!    rarely has edges at all. Only mutual links (each among the other's four) are kept.
+//! 4. **Growing** (Geiger's growing by consistent grid vectors, without his energy): from the
+//!    strongest candidate with three or more links, each link is classified by the step vectors
+//!    carried from the corner it leaves (the closest of `+-u, +-v` within
+//!    [`ChessboardConfig::max_step_angle`] and [`ChessboardConfig::max_step_ratio`] in length),
+//!    which gives the new corner its integer label and its own step vectors, so perspective
+//!    may bend the grid steadily. A label is never given twice.
+//! 5. **Window**: the complete `cols x rows` (or transposed) window of labels with the largest
+//!    summed response; its cells must alternate dark and light, each by at least
+//!    `min_edge_contrast` from its four neighbours, which rejects a grid grown on anything but a
+//!    chessboard.
+//! 6. **Order** (OpenCV's rule, checked against its corners on all 28 real photos of
+//!    `tests/chessboard_realdata.rs`): of the four row-major orders with `cols` corners per row,
+//!    the two with `(p[cols-1] - p[0]) x (p[cols] - p[cols-1]) > 0` (image coordinates, y down),
+//!    then the one whose first corner touches a dark cell (OpenCV starts from a black corner
+//!    square; for 9x6 this decides), then the one whose first row is above its last (OpenCV's
+//!    rule for even x even patterns, whose four corner squares are all black).
+//! 7. **Refinement** ([`Refiner`]): [`Refiner::Saddle`] by default, whose fixed point is the
+//!    corner's centre of symmetry and so has no bias under tilt (derived in the
+//!    [`saddle`](self) module); [`Refiner::CornerSubPix`] is OpenCV's, for parity.
+//!
+//! # Example
+//! ```
+//! use visnav_detect::chessboard::{ChessboardConfig, PatternSize, find_corners};
+//! use visnav_image::Image;
+//!
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! // A 7 x 5 squares board of 20 px squares on a white page (6 x 4 inner corners), slightly
+//! // blurred by a 3-tap box.
+//! let (w, h) = (200usize, 160usize);
+//! let mut page = vec![230u8; w * h];
+//! for y in 30..130 {
+//!     for x in 30..170 {
+//!         if ((x - 30) / 20 + (y - 30) / 20) % 2 == 0 {
+//!             page[y * w + x] = 25;
+//!         }
+//!     }
+//! }
+//! let blurred: Vec<u8> = (0..w * h)
+//!     .map(|i| {
+//!         let (x, y) = (i % w, i / w);
+//!         let (x0, x1, y0, y1) = (x.max(1) - 1, (x + 1).min(w - 1), y.max(1) - 1, (y + 1).min(h - 1));
+//!         let mut s = 0u32;
+//!         for yy in y0..=y1 { for xx in x0..=x1 { s += u32::from(page[yy * w + xx]); } }
+//!         (s / ((x1 - x0 + 1) * (y1 - y0 + 1)) as u32) as u8
+//!     })
+//!     .collect();
+//! let image = Image::from_vec(w as u32, h as u32, 1, blurred)?;
+//! let pattern = PatternSize { cols: 6, rows: 4 };
+//! let corners = find_corners(&image, pattern, &ChessboardConfig::default())?.expect("board");
+//! assert_eq!(corners.len(), 24);
+//! // Inner corners lie on pixel edges: the first at (49.5, 49.5) (its dark cell is the
+//! // top-left black square), the last at (149.5, 109.5).
+//! assert!((corners[0].x - 49.5).abs() < 0.05 && (corners[0].y - 49.5).abs() < 0.05);
+//! assert!((corners[23].x - 149.5).abs() < 0.05 && (corners[23].y - 109.5).abs() < 0.05);
+//! # Ok(())
+//! # }
+//! ```
+
+mod gray;
+mod grid;
+mod response;
+mod saddle;
+mod subpix;
+
+use gray::Gray;
+use grid::{Candidate, GridParams, GridScratch};
+use nalgebra::Point2;
+use response::{Peak, RING};
+use visnav_image::{Image, ImageView};
+
+/// Everything that can go wrong in chessboard detection: invalid arguments only (a board that
+/// is not seen is `Ok(None)`).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ChessboardError {
+    /// A configuration field is out of range.
+    #[error("invalid chessboard config: {field} = {value}: {why}")]
+    InvalidConfig {
+        /// The field's name.
+        field: &'static str,
+        /// Its value (as a float for reporting).
+        value: f64,
+        /// What it must be.
+        why: &'static str,
+    },
+    /// The pattern has fewer than 3 inner corners along a side or more than 10 000 in all.
+    #[error("pattern {cols}x{rows} inner corners: each side needs 3 or more, at most 10000 in all")]
+    InvalidPattern {
+        /// Inner corners per row.
+        cols: u32,
+        /// Rows of inner corners.
+        rows: u32,
+    },
+    /// The detector works on grey (single-channel) images only.
+    #[error("expected a grey image (1 channel), got {channels} channels")]
+    NotGrey {
+        /// The image's channel count.
+        channels: u32,
+    },
+    /// The image is smaller than the refiner's window needs.
+    #[error("image {width}x{height} is smaller than the {min_width}x{min_height} the window needs")]
+    ImageTooSmall {
+        /// Width, pixels.
+        width: u32,
+        /// Height, pixels.
+        height: u32,
+        /// Smallest width, pixels.
+        min_width: u32,
+        /// Smallest height, pixels.
+        min_height: u32,
+    },
+}
+
+/// Inner corners of a chessboard: `cols` per row, `rows` rows (OpenCV's `patternSize`; a board
+/// of 10 x 7 squares has 9 x 6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct PatternSize {
+    /// Inner corners per row (OpenCV's `width`).
+    pub cols: u32,
+    /// Rows of inner corners (OpenCV's `height`).
+    pub rows: u32,
+}
+
+impl PatternSize {
+    /// Checks both sides are at least 3 (as OpenCV requires) and the total at most 10 000.
+    pub fn validate(&self) -> Result<(), ChessboardError> {
+        if self.cols < 3 || self.rows < 3 || u64::from(self.cols) * u64::from(self.rows) > 10_000
+        {
+            return Err(ChessboardError::InvalidPattern {
+                cols: self.cols,
+                rows: self.rows,
+            });
+        }
+        Ok(())
+    }
+
+    /// Inner corners in all.
+    pub fn count(&self) -> usize {
+        self.cols as usize * self.rows as usize
+    }
+}
+
+/// The saddle-point refiner ([`refine_saddle`], the default [`Refiner`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SaddleConfig {
+    /// Standard deviation of the Gaussian weights of the fit, pixels (0.5..=10); the window's
+    /// radius is three times it. Default 2.0: a 13-pixel window, inside the squares of boards
+    /// from about 10 px a square, with about 130 pixels averaging the noise.
+    pub sigma_px: f64,
+    /// Fit-and-move steps at most (1..=100). Default 20 (it converges in 3 to 5).
+    pub max_iterations: u32,
+    /// Stop when a step is shorter than this, pixels (> 0). Default 0.001.
+    pub epsilon_px: f64,
+    /// A corner that moves further than this from its start is left where it was, pixels
+    /// (> 0). Default 3.0: a detected corner is within about a pixel of its saddle.
+    pub max_shift_px: f64,
+}
+
+impl Default for SaddleConfig {
+    fn default() -> Self {
+        Self {
+            sigma_px: 2.0,
+            max_iterations: 20,
+            epsilon_px: 1e-3,
+            max_shift_px: 3.0,
+        }
+    }
+}
+
+impl SaddleConfig {
+    /// Checks every field's range.
+    pub fn validate(&self) -> Result<(), ChessboardError> {
+        check(
+            "saddle.sigma_px",
+            self.sigma_px,
+            (0.5..=10.0).contains(&self.sigma_px),
+            "must be in [0.5, 10]",
+        )?;
+        check(
+            "saddle.max_iterations",
+            f64::from(self.max_iterations),
+            (1..=100).contains(&self.max_iterations),
+            "must be 1..=100",
+        )?;
+        check(
+            "saddle.epsilon_px",
+            self.epsilon_px,
+            self.epsilon_px.is_finite() && self.epsilon_px > 0.0,
+            "must be finite and positive",
+        )?;
+        check(
+            "saddle.max_shift_px",
+            self.max_shift_px,
+            self.max_shift_px.is_finite() && self.max_shift_px > 0.0,
+            "must be finite and positive",
+        )
+    }
+
+    fn params(&self) -> saddle::SaddleParams {
+        saddle::SaddleParams {
+            sigma_px: self.sigma_px,
+            max_iterations: self.max_iterations,
+            epsilon_px: self.epsilon_px,
+            max_shift_px: self.max_shift_px,
+        }
+    }
+}
+
+/// OpenCV's `cornerSubPix` ([`corner_sub_pix`]), with its parameters' meaning.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SubPixConfig {
+    /// Half the window's side, pixels, `[x, y]` (OpenCV's `winSize`, 1..=100 each): the window
+    /// is `(2 win + 1)^2`. Default `[11, 11]`, the calibration tutorial's.
+    pub win: [u32; 2],
+    /// Half the side of the dead zone in the middle of the window (OpenCV's `zeroZone`), or
+    /// `None` for OpenCV's `(-1, -1)`. Default `None`.
+    pub zero_zone: Option<[u32; 2]>,
+    /// Iterations at most (OpenCV's `maxCount` with `TERM_CRITERIA_MAX_ITER`, 1..=100).
+    /// Default 30.
+    pub max_iterations: u32,
+    /// Stop when a step is at most this long, pixels (OpenCV's `epsilon` with
+    /// `TERM_CRITERIA_EPS`, >= 0). Default 0.01.
+    pub epsilon_px: f64,
+}
+
+impl Default for SubPixConfig {
+    fn default() -> Self {
+        Self {
+            win: [11, 11],
+            zero_zone: None,
+            max_iterations: 30,
+            epsilon_px: 0.01,
+        }
+    }
+}
+
+impl SubPixConfig {
+    /// Checks every field's range.
+    pub fn validate(&self) -> Result<(), ChessboardError> {
+        for (field, v) in [("subpix.win[0]", self.win[0]), ("subpix.win[1]", self.win[1])] {
+            check(field, f64::from(v), (1..=100).contains(&v), "must be 1..=100")?;
+        }
+        check(
+            "subpix.max_iterations",
+            f64::from(self.max_iterations),
+            (1..=100).contains(&self.max_iterations),
+            "must be 1..=100",
+        )?;
+        check(
+            "subpix.epsilon_px",
+            self.epsilon_px,
+            self.epsilon_px.is_finite() && self.epsilon_px >= 0.0,
+            "must be finite and non-negative",
+        )
+    }
+
+    fn params(&self) -> subpix::SubPixParams {
+        subpix::SubPixParams {
+            win: [self.win[0] as usize, self.win[1] as usize],
+            zero_zone: self.zero_zone.map(|z| [z[0] as usize, z[1] as usize]),
+            max_iterations: self.max_iterations,
+            epsilon_px: self.epsilon_px,
+        }
+    }
+}
+
+/// How found corners are refined to sub-pixel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum Refiner {
+    /// The saddle point of a Gaussian-weighted quadratic fit (the default; unbiased, see the
+    /// module docs).
+    Saddle(SaddleConfig),
+    /// OpenCV's `cornerSubPix`, for parity with OpenCV pipelines.
+    CornerSubPix(SubPixConfig),
+    /// The detector's whole-pixel corners (the response's local maxima), unrefined.
+    None,
+}
+
+impl Default for Refiner {
+    fn default() -> Self {
+        Self::Saddle(SaddleConfig::default())
+    }
+}
+
+/// Detector settings. [`Default`] suits boards of 10 px squares and more in 320x240 to
+/// 1920x1080 frames.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChessboardConfig {
+    /// Radius of the ChESS ring, pixels (3..=10). Default 5 (the paper's): squares from about
+    /// 10 px on a side.
+    pub ring_radius_px: u32,
+    /// A candidate is the largest response in the `(2 r + 1)^2` window around it, pixels
+    /// (1..=10). Default 3.
+    pub nms_radius_px: u32,
+    /// A candidate's ChESS response must exceed this, grey levels (finite, >= 0). Default 40:
+    /// an x-corner of contrast c scores up to 8 c, so corners of 10 grey levels' contrast and
+    /// more pass, while JPEG noise on flat ground stays below.
+    pub min_response: f32,
+    /// Candidates kept, strongest first (at least the pattern's count, at most 100 000).
+    /// Default 800.
+    pub max_candidates: usize,
+    /// Smallest grey-level step across a shared edge and between adjacent cells (finite,
+    /// > 0). Default 8.
+    pub min_edge_contrast: f32,
+    /// Nearest candidates examined as each candidate's neighbours (4..=64). Default 10: under
+    /// a 2:1 foreshortening the four neighbours are among the nearest six.
+    pub neighbours_examined: usize,
+    /// Largest angle between a step and the grid direction carried from the previous corner,
+    /// radians (0.1..=0.8). Default 0.6 (34 deg).
+    pub max_step_angle: f64,
+    /// Largest ratio of a step's length to the carried step's, and of its inverse (1.1..=4).
+    /// Default 1.8.
+    pub max_step_ratio: f64,
+    /// Seeds grown before giving up (1..=1000). Default 30.
+    pub max_seeds: usize,
+    /// The sub-pixel refiner.
+    pub refiner: Refiner,
+}
+
+impl Default for ChessboardConfig {
+    fn default() -> Self {
+        Self {
+            ring_radius_px: 5,
+            nms_radius_px: 3,
+            min_response: 40.0,
+            max_candidates: 800,
+            min_edge_contrast: 8.0,
+            neighbours_examined: 10,
+            max_step_angle: 0.6,
+            max_step_ratio: 1.8,
+            max_seeds: 30,
+            refiner: Refiner::default(),
+        }
+    }
+}
+
+fn check(field: &'static str, value: f64, ok: bool, why: &'static str) -> Result<(), ChessboardError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(ChessboardError::InvalidConfig { field, value, why })
+    }
+}
+
+impl ChessboardConfig {
+    /// Checks every field's range (and the refiner's).
+    pub fn validate(&self) -> Result<(), ChessboardError> {
+        check(
+            "ring_radius_px",
+            f64::from(self.ring_radius_px),
+            (3..=10).contains(&self.ring_radius_px),
+            "must be 3..=10",
+        )?;
+        check(
+            "nms_radius_px",
+            f64::from(self.nms_radius_px),
+            (1..=10).contains(&self.nms_radius_px),
+            "must be 1..=10",
+        )?;
+        check(
+            "min_response",
+            f64::from(self.min_response),
+            self.min_response.is_finite() && self.min_response >= 0.0,
+            "must be finite and non-negative",
+        )?;
+        check(
+            "max_candidates",
+            self.max_candidates as f64,
+            (9..=100_000).contains(&self.max_candidates),
+            "must be 9..=100000",
+        )?;
+        check(
+            "min_edge_contrast",
+            f64::from(self.min_edge_contrast),
+            self.min_edge_contrast.is_finite() && self.min_edge_contrast > 0.0,
+            "must be finite and positive",
+        )?;
+        check(
+            "neighbours_examined",
+            self.neighbours_examined as f64,
+            (4..=64).contains(&self.neighbours_examined),
+            "must be 4..=64",
+        )?;
+        check(
+            "max_step_angle",
+            self.max_step_angle,
+            (0.1..=0.8).contains(&self.max_step_angle),
+            "must be in [0.1, 0.8] radians",
+        )?;
+        check(
+            "max_step_ratio",
+            self.max_step_ratio,
+            (1.1..=4.0).contains(&self.max_step_ratio),
+            "must be in [1.1, 4]",
+        )?;
+        check(
+            "max_seeds",
+            self.max_seeds as f64,
+            (1..=1000).contains(&self.max_seeds),
+            "must be 1..=1000",
+        )?;
+        match &self.refiner {
+            Refiner::Saddle(s) => s.validate(),
+            Refiner::CornerSubPix(s) => s.validate(),
+            Refiner::None => Ok(()),
+        }
+    }
+
+    fn grid_params(&self) -> GridParams {
+        GridParams {
+            nearest: self.neighbours_examined,
+            min_edge_contrast: self.min_edge_contrast,
+            min_spacing_px: (2 * self.nms_radius_px) as f32,
+            min_step_cos: self.max_step_angle.cos() as f32,
+            max_step_ratio: self.max_step_ratio as f32,
+            max_seeds: self.max_seeds,
+        }
+    }
+}
+
+/// A chessboard detector that keeps its buffers between frames.
+#[derive(Debug)]
+pub struct ChessboardDetector {
+    config: ChessboardConfig,
+    ring: [(isize, isize); RING],
+    gray: Vec<u8>,
+    response: Vec<f32>,
+    peaks: Vec<Peak>,
+    candidates: Vec<Candidate>,
+    grid: GridScratch,
+    patch: Vec<f32>,
+}
+
+impl ChessboardDetector {
+    /// A detector with a validated `config`.
+    pub fn new(config: ChessboardConfig) -> Result<Self, ChessboardError> {
+        config.validate()?;
+        Ok(Self {
+            config,
+            ring: response::ring_offsets(config.ring_radius_px),
+            gray: Vec::new(),
+            response: Vec::new(),
+            peaks: Vec::new(),
+            candidates: Vec::new(),
+            grid: GridScratch::default(),
+            patch: Vec::new(),
+        })
+    }
+
+    /// The detector's settings.
+    pub fn config(&self) -> &ChessboardConfig {
+        &self.config
+    }
+
+    /// The `pattern`'s inner corners in `image` in OpenCV's order (row-major, `cols` per row;
+    /// see the module docs), refined by the config's [`Refiner`]; `None` when no complete
+    /// board is found.
+    ///
+    /// # Errors
+    /// [`ChessboardError::InvalidPattern`], [`ChessboardError::NotGrey`].
+    pub fn find(
+        &mut self,
+        image: &ImageView<'_, u8>,
+        pattern: PatternSize,
+    ) -> Result<Option<Vec<Point2<f64>>>, ChessboardError> {
+        pattern.validate()?;
+        if image.channels() != 1 {
+            return Err(ChessboardError::NotGrey {
+                channels: image.channels(),
+            });
+        }
+        let (w, h) = (image.width() as usize, image.height() as usize);
+        self.gray.clear();
+        for row in image.rows() {
+            self.gray.extend_from_slice(row);
+        }
+        if self.gray.len() != w * h {
+            return Ok(None);
+        }
+        let gray = Gray {
+            data: &self.gray,
+            width: w,
+            height: h,
+        };
+        let c = &self.config;
+        response::chess_response(&gray, &self.ring, c.ring_radius_px as usize, &mut self.response);
+        response::local_maxima(
+            &self.response,
+            w,
+            h,
+            c.nms_radius_px as usize,
+            c.min_response,
+            c.max_candidates.max(pattern.count()),
+            &mut self.peaks,
+        );
+        self.candidates.clear();
+        self.candidates.extend(self.peaks.iter().map(|p| Candidate {
+            p: [p.x as f32, p.y as f32],
+            response: p.response,
+        }));
+        let Some(board) = grid::find_board(
+            &gray,
+            &self.candidates,
+            pattern.cols as usize,
+            pattern.rows as usize,
+            &c.grid_params(),
+            &mut self.grid,
+        ) else {
+            return Ok(None);
+        };
+        let mut corners: Vec<Point2<f64>> = board
+            .corners
+            .iter()
+            .map(|p| Point2::new(f64::from(p[0]), f64::from(p[1])))
+            .collect();
+        match &c.refiner {
+            Refiner::Saddle(s) => {
+                let params = s.params();
+                for p in &mut corners {
+                    if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params) {
+                        *p = Point2::new(q[0], q[1]);
+                    }
+                }
+            }
+            Refiner::CornerSubPix(s) => {
+                if check_subpix_size(w, h, s).is_ok() {
+                    let params = s.params();
+                    let mask = subpix::mask(&params);
+                    for p in &mut corners {
+                        let q = subpix::refine(
+                            &gray,
+                            &mask,
+                            &params,
+                            [p.x as f32, p.y as f32],
+                            &mut self.patch,
+                        );
+                        *p = Point2::new(f64::from(q[0]), f64::from(q[1]));
+                    }
+                }
+            }
+            Refiner::None => {}
+        }
+        Ok(Some(corners))
+    }
+}
+
+/// The `pattern`'s inner corners in `image` (see [`ChessboardDetector::find`]); allocates a
+/// detector per call, so keep a [`ChessboardDetector`] for a stream of frames.
+///
+/// # Errors
+/// [`ChessboardError`] for an invalid `config` or `pattern`, or an image that is not grey.
+pub fn find_corners(
+    image: &Image<u8>,
+    pattern: PatternSize,
+    config: &ChessboardConfig,
+) -> Result<Option<Vec<Point2<f64>>>, ChessboardError> {
+    ChessboardDetector::new(*config)?.find(&image.view(), pattern)
+}
+
+fn gray_of(image: &Image<u8>) -> Result<Gray<'_>, ChessboardError> {
+    if image.channels() != 1 {
+        return Err(ChessboardError::NotGrey {
+            channels: image.channels(),
+        });
+    }
+    Ok(Gray {
+        data: image.as_slice(),
+        width: image.width() as usize,
+        height: image.height() as usize,
+    })
+}
+
+fn check_subpix_size(w: usize, h: usize, config: &SubPixConfig) -> Result<(), ChessboardError> {
+    let (mw, mh) = (2 * config.win[0] + 5, 2 * config.win[1] + 5);
+    if (w as u64) < u64::from(mw) || (h as u64) < u64::from(mh) {
+        return Err(ChessboardError::ImageTooSmall {
+            width: w as u32,
+            height: h as u32,
+            min_width: mw,
+            min_height: mh,
+        });
+    }
+    Ok(())
+}
+
+/// OpenCV's `cornerSubPix(image, corners, win, zeroZone, criteria)` on `corners` in place (see
+/// the `subpix` module for what is reproduced). Positions pass through single precision, as
+/// OpenCV's `Point2f`.
+///
+/// # Errors
+/// An invalid `config`, an image that is not grey, or one smaller than `2 win + 5` (OpenCV's
+/// assertion).
+pub fn corner_sub_pix(
+    image: &Image<u8>,
+    corners: &mut [Point2<f64>],
+    config: &SubPixConfig,
+) -> Result<(), ChessboardError> {
+    config.validate()?;
+    let gray = gray_of(image)?;
+    check_subpix_size(gray.width, gray.height, config)?;
+    let params = config.params();
+    let mask = subpix::mask(&params);
+    let mut patch = Vec::new();
+    for p in corners.iter_mut() {
+        let q = subpix::refine(&gray, &mask, &params, [p.x as f32, p.y as f32], &mut patch);
+        *p = Point2::new(f64::from(q[0]), f64::from(q[1]));
+    }
+    Ok(())
+}
+
+/// The saddle-point refiner on `corners` in place; a corner whose fit is not a saddle, whose
+/// window leaves the image or that would move more than `max_shift_px` stays where it was.
+/// Returns how many corners were refined.
+///
+/// # Errors
+/// An invalid `config` or an image that is not grey.
+pub fn refine_saddle(
+    image: &Image<u8>,
+    corners: &mut [Point2<f64>],
+    config: &SaddleConfig,
+) -> Result<usize, ChessboardError> {
+    config.validate()?;
+    let gray = gray_of(image)?;
+    let params = config.params();
+    let mut refined = 0;
+    for p in corners.iter_mut() {
+        if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params) {
+            *p = Point2::new(q[0], q[1]);
+            refined += 1;
+        }
+    }
+    Ok(refined)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn configs_reject_out_of_range_fields() {
+        assert!(ChessboardConfig::default().validate().is_ok());
+        let bad = ChessboardConfig {
+            ring_radius_px: 2,
+            ..Default::default()
+        };
+        assert!(matches!(
+            bad.validate(),
+            Err(ChessboardError::InvalidConfig {
+                field: "ring_radius_px",
+                ..
+            })
+        ));
+        let bad = ChessboardConfig {
+            refiner: Refiner::Saddle(SaddleConfig {
+                sigma_px: f64::NAN,
+                ..Default::default()
+            }),
+            ..Default::default()
+        };
+        assert!(matches!(
+            bad.validate(),
+            Err(ChessboardError::InvalidConfig {
+                field: "saddle.sigma_px",
+                ..
+            })
+        ));
+        let bad = SubPixConfig {
+            win: [0, 11],
+            ..Default::default()
+        };
+        assert!(bad.validate().is_err());
+        assert!(PatternSize { cols: 2, rows: 6 }.validate().is_err());
+        assert!(PatternSize { cols: 9, rows: 6 }.validate().is_ok());
+    }
+
+    #[test]
+    fn any_input_is_an_answer_not_a_panic() {
+        let cfg = ChessboardConfig::default();
+        let p = PatternSize { cols: 3, rows: 3 };
+        for (w, h) in [(0u32, 0u32), (1, 1), (5, 3), (11, 11), (40, 2)] {
+            let img = Image::from_vec(w, h, 1, vec![128u8; (w * h) as usize]).unwrap();
+            assert_eq!(find_corners(&img, p, &cfg).unwrap(), None);
+        }
+        let rgb = Image::from_vec(4, 4, 3, vec![0u8; 48]).unwrap();
+        assert!(matches!(
+            find_corners(&rgb, p, &cfg),
+            Err(ChessboardError::NotGrey { channels: 3 })
+        ));
+        let tiny = Image::from_vec(10, 10, 1, vec![0u8; 100]).unwrap();
+        let mut c = [Point2::new(5.0, 5.0)];
+        assert!(corner_sub_pix(&tiny, &mut c, &SubPixConfig::default()).is_err());
+        let mut far = [Point2::new(f64::NAN, 1e300)];
+        assert_eq!(refine_saddle(&tiny, &mut far, &SaddleConfig::default()).unwrap(), 0);
+    }
+}
