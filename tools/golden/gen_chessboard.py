@@ -17,6 +17,13 @@ Per image, three corner lists (OpenCV's order, pixel centres at integers):
 - `sb`: cv2.findChessboardCornersSB(img, (9, 6)) with its own sub-pixel refinement.
 A list is null where OpenCV does not find the board (`found` / `sb_found` false).
 
+The photos are JPEG, and OpenCV's libjpeg and the Rust decoder differ by one grey level on
+about 0.7 % of the pixels, so `subpix_parity` also holds a lossless case for exact parity of
+cv2.cornerSubPix: a synthetic 400x300 board (drawn through a homography at 4x and area-averaged,
+blurred, with an illumination ramp; `chessboard_subpix_parity.png`, made here, not a photo),
+starting points a seeded 0.5 to 1.5 px from the true corners, and cornerSubPix's results for
+three windows and zero zones.
+
 Deterministic: no randomness; a rerun with the same OpenCV writes the same file.
 """
 
@@ -48,6 +55,55 @@ def load(name):
     if img is None:
         sys.exit(f"gen_chessboard.py: cannot read {name} in {os.path.normpath(DATA)}")
     return img
+
+
+def parity_image():
+    """The synthetic board and its 54 true corners (pixel centres at integers)."""
+    w, h, ss = 400, 300, 4
+    board = np.zeros((7 * 64, 10 * 64), np.uint8)
+    for j in range(7):
+        for i in range(10):
+            if (i + j) % 2 == 1:
+                board[j * 64:(j + 1) * 64, i * 64:(i + 1) * 64] = 255
+    # Board texel (u, v) to image: a mild perspective view, 64 texels a square.
+    src = np.float32([[0, 0], [640, 0], [640, 448], [0, 448]])
+    dst = np.float32([[70, 40], [335, 62], [318, 262], [58, 238]])
+    hom = cv2.getPerspectiveTransform(src, dst)
+    # Pixel centres at integers throughout (warpPerspective's convention): image pixel x is
+    # 4x pixel 4 x + 1.5, and a square's edge lies between texels, at 64 i - 0.5.
+    scale = np.array([[ss, 0, (ss - 1) / 2], [0, ss, (ss - 1) / 2], [0, 0, 1]])
+    big_h = scale @ hom
+    canvas = np.full((h * ss, w * ss), 200, np.uint8)
+    warped = cv2.warpPerspective(board, big_h, (w * ss, h * ss), flags=cv2.INTER_LINEAR,
+                                 borderMode=cv2.BORDER_CONSTANT, borderValue=200)
+    mask = cv2.warpPerspective(np.full_like(board, 255), big_h, (w * ss, h * ss),
+                               flags=cv2.INTER_NEAREST, borderValue=0)
+    canvas[mask > 0] = warped[mask > 0]
+    img = cv2.resize(canvas.astype(np.float32), (w, h), interpolation=cv2.INTER_AREA)
+    img = 30 + img * 0.8 * (0.7 + 0.3 * np.linspace(0, 1, w)[None, :])
+    img = cv2.GaussianBlur(img, (0, 0), 0.8)
+    img = np.clip(np.round(img), 0, 255).astype(np.uint8)
+    uv = np.float64([[64 * (i + 1) - 0.5, 64 * (j + 1) - 0.5] for j in range(6) for i in range(9)])
+    pts = cv2.perspectiveTransform(uv.reshape(-1, 1, 2), hom).reshape(-1, 2)
+    return img, pts
+
+
+def subpix_parity():
+    img, truth = parity_image()
+    name = "chessboard_subpix_parity.png"
+    cv2.imwrite(os.path.join(os.path.dirname(OUT), name), img)
+    rng = np.random.default_rng(20261220)
+    ang = rng.uniform(0, 2 * np.pi, len(truth))
+    rad = rng.uniform(0.5, 1.5, len(truth))
+    start = (truth + np.c_[rad * np.cos(ang), rad * np.sin(ang)]).astype(np.float32)
+    cases = []
+    for win, zero, iters, eps in [((11, 11), (-1, -1), 30, 0.01), ((5, 5), (-1, -1), 40, 0.001),
+                                  ((7, 4), (1, 1), 30, 0.01)]:
+        crit = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, iters, eps)
+        res = cv2.cornerSubPix(img, start.reshape(-1, 1, 2).copy(), win, zero, crit)
+        cases.append({"win": list(win), "zero_zone": list(zero), "max_iter": iters, "eps": eps,
+                      "result": as_list(res)})
+    return {"image": name, "truth": as_list(truth), "start": as_list(start), "cases": cases}
 
 
 def time_opencv(images):
@@ -83,6 +139,7 @@ def main():
         rec["sb_found"] = bool(sb_found)
         rec["sb"] = as_list(sb) if sb_found else None
         out["images"].append(rec)
+    out["subpix_parity"] = subpix_parity()
     with open(OUT, "w") as f:
         json.dump(out, f, indent=1)
         f.write("\n")

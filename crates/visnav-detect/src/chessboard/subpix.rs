@@ -47,27 +47,29 @@ pub(super) fn mask(params: &SubPixParams) -> Vec<f32> {
     m
 }
 
-/// `getRectSubPix` into `patch` (`pw x ph`) centred on `c`: single-precision bilinear weights,
-/// replicated border.
+/// `getRectSubPix` into `patch` (`pw x ph`) centred on `c`, replicated border. Inside the image
+/// this is OpenCV's `getRectSubPix_8u32f` to the operation (single precision, the horizontal
+/// weight floored at 1e-4 and the left tap carried as `t (1 - a) / a`), so that the iteration
+/// stops where OpenCV's does; at the border, plain bilinear taps on clamped pixels.
 fn rect_sub_pix(img: &Gray<'_>, c: [f32; 2], pw: usize, ph: usize, patch: &mut Vec<f32>) {
     let ox = c[0] - (pw as f32 - 1.0) * 0.5;
     let oy = c[1] - (ph as f32 - 1.0) * 0.5;
     let (fx, fy) = (ox.floor(), oy.floor());
-    let (a, b) = (ox - fx, oy - fy);
-    let a11 = (1.0 - a) * (1.0 - b);
-    let a12 = a * (1.0 - b);
-    let a21 = (1.0 - a) * b;
-    let a22 = a * b;
     let (ix, iy) = (fx as isize, fy as isize);
     patch.clear();
     let inside = ix >= 0
         && iy >= 0
         && ((ix as usize) + pw) < img.width
         && ((iy as usize) + ph) < img.height;
-    for i in 0..ph {
-        let y = iy + i as isize;
-        if inside {
-            let r0 = y as usize * img.width + ix as usize;
+    if inside {
+        let a = (ox - fx).max(1e-4);
+        let b = oy - fy;
+        let a12 = a * (1.0 - b);
+        let a22 = a * b;
+        let (b1, b2) = (1.0 - b, b);
+        let s = (1.0 - f64::from(a)) / f64::from(a);
+        for i in 0..ph {
+            let r0 = (iy as usize + i) * img.width + ix as usize;
             let (Some(top), Some(bot)) = (
                 img.data.get(r0..r0 + pw + 1),
                 img.data.get(r0 + img.width..r0 + img.width + pw + 1),
@@ -75,24 +77,30 @@ fn rect_sub_pix(img: &Gray<'_>, c: [f32; 2], pw: usize, ph: usize, patch: &mut V
                 patch.resize(patch.len() + pw, 0.0);
                 continue;
             };
+            let mut prev = (1.0 - a) * (b1 * f32::from(top[0]) + b2 * f32::from(bot[0]));
             for j in 0..pw {
-                patch.push(
-                    f32::from(top[j]) * a11
-                        + f32::from(top[j + 1]) * a12
-                        + f32::from(bot[j]) * a21
-                        + f32::from(bot[j + 1]) * a22,
-                );
+                let t = a12 * f32::from(top[j + 1]) + a22 * f32::from(bot[j + 1]);
+                patch.push(prev + t);
+                prev = (f64::from(t) * s) as f32;
             }
-        } else {
-            for j in 0..pw {
-                let x = ix + j as isize;
-                patch.push(
-                    img.clamped(x, y) * a11
-                        + img.clamped(x + 1, y) * a12
-                        + img.clamped(x, y + 1) * a21
-                        + img.clamped(x + 1, y + 1) * a22,
-                );
-            }
+        }
+        return;
+    }
+    let (a, b) = (ox - fx, oy - fy);
+    let a11 = (1.0 - a) * (1.0 - b);
+    let a12 = a * (1.0 - b);
+    let a21 = (1.0 - a) * b;
+    let a22 = a * b;
+    for i in 0..ph {
+        let y = iy + i as isize;
+        for j in 0..pw {
+            let x = ix + j as isize;
+            patch.push(
+                img.clamped(x, y) * a11
+                    + img.clamped(x + 1, y) * a12
+                    + img.clamped(x, y + 1) * a21
+                    + img.clamped(x + 1, y + 1) * a22,
+            );
         }
     }
 }
