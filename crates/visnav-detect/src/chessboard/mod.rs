@@ -463,6 +463,7 @@ pub struct ChessboardDetector {
     config: ChessboardConfig,
     ring: [(isize, isize); RING],
     gray: Vec<u8>,
+    rows: Vec<i32>,
     response: Vec<f32>,
     peaks: Vec<Peak>,
     candidates: Vec<Candidate>,
@@ -478,6 +479,7 @@ impl ChessboardDetector {
             config,
             ring: response::ring_offsets(config.ring_radius_px),
             gray: Vec::new(),
+            rows: Vec::new(),
             response: Vec::new(),
             peaks: Vec::new(),
             candidates: Vec::new(),
@@ -522,7 +524,13 @@ impl ChessboardDetector {
             height: h,
         };
         let c = &self.config;
-        response::chess_response(&gray, &self.ring, c.ring_radius_px as usize, &mut self.response);
+        response::chess_response(
+            &gray,
+            &self.ring,
+            c.ring_radius_px as usize,
+            &mut self.rows,
+            &mut self.response,
+        );
         response::local_maxima(
             &self.response,
             w,

@@ -28,30 +28,17 @@ pub(super) fn ring_offsets(radius: u32) -> [(isize, isize); RING] {
     })
 }
 
-/// ChESS response of one pixel from its ring samples, centre and the centre's four neighbours;
-/// five times `R` as an integer (the cross mean has a divisor of 5).
-#[inline]
-fn response5(s: &[i32; RING], cross_sum: i32) -> i32 {
-    let mut sr = 0;
-    for n in 0..4 {
-        sr += (s[n] + s[n + 8] - s[n + 4] - s[n + 12]).abs();
-    }
-    let mut dr = 0;
-    let mut ring_sum = 0;
-    for n in 0..8 {
-        dr += (s[n] - s[n + 8]).abs();
-        ring_sum += s[n] + s[n + 8];
-    }
-    5 * (sr - dr) - (5 * ring_sum - 16 * cross_sum).abs()
-}
-
 /// The response of every pixel into `out` (`width * height`, row-major): 0 within `radius` of
 /// the border, where the ring leaves the image. `ring` must come from [`ring_offsets`] with
-/// the same `radius`.
+/// the same `radius`; `rows` is scratch.
+///
+/// Each term of `R` is computed for a whole row at once (one pass per ring pair over aligned
+/// row slices, which the compiler vectorises), rather than pixel by pixel.
 pub(super) fn chess_response(
     img: &Gray<'_>,
     ring: &[(isize, isize); RING],
     radius: usize,
+    rows: &mut Vec<i32>,
     out: &mut Vec<f32>,
 ) {
     let (w, h) = (img.width, img.height);
@@ -62,6 +49,10 @@ pub(super) fn chess_response(
         return;
     }
     let n = w - 2 * r;
+    rows.clear();
+    rows.resize(3 * n, 0);
+    let (sr, rest) = rows.split_at_mut(n);
+    let (dr, sum) = rest.split_at_mut(n);
     let empty: &[u8] = &[];
     for y in r..h - r {
         // Row slices aligned so that element i of each is pixel (r + i + dx, y + dy).
@@ -80,14 +71,41 @@ pub(super) fn chess_response(
         {
             continue;
         }
-        for (i, o) in o.iter_mut().enumerate() {
-            let v: [i32; RING] = std::array::from_fn(|k| i32::from(s[k][i]));
-            let cross = i32::from(c[i])
-                + i32::from(up[i])
-                + i32::from(down[i])
-                + i32::from(left[i])
-                + i32::from(right[i]);
-            *o = response5(&v, cross) as f32 / 5.0;
+        sr.fill(0);
+        dr.fill(0);
+        sum.fill(0);
+        // SR and the ring's sum: |(s_k + s_k+8) - (s_k+4 + s_k+12)| for k < 4.
+        for k in 0..4 {
+            let it = sr
+                .iter_mut()
+                .zip(sum.iter_mut())
+                .zip(s[k].iter().zip(s[k + 8]))
+                .zip(s[k + 4].iter().zip(s[k + 12]));
+            for (((o, t), (&a, &b)), (&c, &d)) in it {
+                let p = i32::from(a) + i32::from(b);
+                let q = i32::from(c) + i32::from(d);
+                *o += (p - q).abs();
+                *t += p + q;
+            }
+        }
+        // DR: |s_k - s_k+8| for k < 8.
+        for k in 0..8 {
+            for (o, (&a, &b)) in dr.iter_mut().zip(s[k].iter().zip(s[k + 8])) {
+                *o += (i32::from(a) - i32::from(b)).abs();
+            }
+        }
+        // R = SR - DR - |16 ring mean - 16 cross mean|, times 5 to keep the cross mean whole.
+        let cross = c
+            .iter()
+            .zip(up)
+            .zip(down)
+            .zip(left.iter().zip(right))
+            .map(|(((&c, &u), &d), (&l, &r))| {
+                i32::from(c) + i32::from(u) + i32::from(d) + i32::from(l) + i32::from(r)
+            });
+        for ((((o, &a), &b), &t), x) in o.iter_mut().zip(sr.iter()).zip(dr.iter()).zip(sum.iter()).zip(cross) {
+            let r5 = 5 * (a - b) - (5 * t - 16 * x).abs();
+            *o = r5 as f32 * 0.2;
         }
     }
 }
@@ -222,7 +240,7 @@ mod tests {
                 height: h,
             };
             let mut fast = Vec::new();
-            chess_response(&img, &ring_offsets(r as u32), r, &mut fast);
+            chess_response(&img, &ring_offsets(r as u32), r, &mut Vec::new(), &mut fast);
             let plain = plain_response(&img, r);
             for (i, (a, b)) in fast.iter().zip(&plain).enumerate() {
                 assert!((a - b).abs() < 1e-3, "{w}x{h} r {r} at {i}: {a} vs {b}");
@@ -239,7 +257,7 @@ mod tests {
             height: 2,
         };
         let mut out = Vec::new();
-        chess_response(&img, &ring_offsets(5), 5, &mut out);
+        chess_response(&img, &ring_offsets(5), 5, &mut Vec::new(), &mut out);
         assert_eq!(out, vec![0.0; 6]);
     }
 
@@ -258,8 +276,8 @@ mod tests {
         let mut rx = Vec::new();
         let mut re = Vec::new();
         let ring = ring_offsets(5);
-        chess_response(&Gray { data: &x, width: w, height: h }, &ring, 5, &mut rx);
-        chess_response(&Gray { data: &e, width: w, height: h }, &ring, 5, &mut re);
+        chess_response(&Gray { data: &x, width: w, height: h }, &ring, 5, &mut Vec::new(), &mut rx);
+        chess_response(&Gray { data: &e, width: w, height: h }, &ring, 5, &mut Vec::new(), &mut re);
         let mut peaks = Vec::new();
         local_maxima(&rx, w, h, 3, 100.0, 10, &mut peaks);
         assert_eq!(peaks.len(), 1, "{peaks:?}");

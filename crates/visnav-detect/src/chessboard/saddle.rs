@@ -30,41 +30,105 @@ pub(super) struct SaddleParams {
     pub max_shift_px: f64,
 }
 
+/// Exponents `(of x, of y)` of the fit's basis `x^2, xy, y^2, x, y, 1`.
+const BASIS: [(usize, usize); 6] = [(2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0)];
+
+/// Coefficients `(a, b, c, d, e, g)` of the weighted least-squares quadratic
+/// `a x^2 + b xy + c y^2 + d x + e y + g` in coordinates centred on `c`, over the whole pixels
+/// within `radius` of `c` (a disc: a square window would reach further along its diagonals,
+/// where perspective makes the board least symmetric; measured on the renders, it doubles the
+/// bias at 60 deg of yaw); `None` if the window leaves the image.
+///
+/// The Gaussian weight is separable, `w(x) w(y)`: along each row of the disc the sums
+/// `sum w(x) x^a` (a <= 4) and `sum w(x) I x^a` (a <= 2) are taken once, then weighted by
+/// `w(y) y^b` into the normal equations' moments; `wx` holds `w(x)` for the window's columns.
+fn fit(
+    img: &Gray<'_>,
+    c: [f64; 2],
+    radius: f64,
+    inv2s2: f64,
+    wx: &mut [f64],
+) -> Option<Vector6<f64>> {
+    let (x0, x1) = ((c[0] - radius).ceil() as isize, (c[0] + radius).floor() as isize);
+    let (y0, y1) = ((c[1] - radius).ceil() as isize, (c[1] + radius).floor() as isize);
+    if x0 < 0 || y0 < 0 || x1 < x0 || y1 < y0 {
+        return None;
+    }
+    let nx = (x1 - x0 + 1) as usize;
+    if nx > wx.len() || x1 as usize >= img.width || y1 as usize >= img.height {
+        return None;
+    }
+    for (k, wk) in wx.iter_mut().take(nx).enumerate() {
+        let x = (x0 + k as isize) as f64 - c[0];
+        *wk = (-x * x * inv2s2).exp();
+    }
+    // m[a][b] = sum w x^a y^b (a + b <= 4), q[a][b] = sum w I x^a y^b (a + b <= 2).
+    let mut m = [[0.0f64; 5]; 5];
+    let mut q = [[0.0f64; 3]; 3];
+    for yi in y0..=y1 {
+        let y = yi as f64 - c[1];
+        let half = (radius * radius - y * y).max(0.0).sqrt();
+        let (xa, xb) = ((c[0] - half).ceil() as isize, (c[0] + half).floor() as isize);
+        if xb < xa {
+            continue;
+        }
+        let (ka, kb) = ((xa - x0) as usize, (xb - x0) as usize);
+        let start = yi as usize * img.width + xa as usize;
+        let row = img.data.get(start..start + (kb - ka + 1))?;
+        let weights = wx.get(ka..=kb)?;
+        let mut mr = [0.0f64; 5];
+        let mut qr = [0.0f64; 3];
+        for (k, (&v, &w)) in row.iter().zip(weights).enumerate() {
+            let x = (xa + k as isize) as f64 - c[0];
+            let (x2, v) = (x * x, f64::from(v));
+            mr[0] += w;
+            mr[1] += w * x;
+            mr[2] += w * x2;
+            mr[3] += w * x2 * x;
+            mr[4] += w * x2 * x2;
+            qr[0] += w * v;
+            qr[1] += w * v * x;
+            qr[2] += w * v * x2;
+        }
+        let mut yb = (-y * y * inv2s2).exp();
+        for b in 0..5 {
+            for (a, mra) in mr.iter().enumerate().take(5 - b) {
+                m[a][b] += mra * yb;
+            }
+            if b < 3 {
+                for (a, qra) in qr.iter().enumerate().take(3 - b) {
+                    q[a][b] += qra * yb;
+                }
+            }
+            yb *= y;
+        }
+    }
+    let mut ata = Matrix6::<f64>::zeros();
+    let mut atb = Vector6::<f64>::zeros();
+    for (i, &(ai, bi)) in BASIS.iter().enumerate() {
+        atb[i] = q[ai][bi];
+        for (j, &(aj, bj)) in BASIS.iter().enumerate() {
+            ata[(i, j)] = m[ai + aj][bi + bj];
+        }
+    }
+    Some(ata.cholesky()?.solve(&atb))
+}
+
 /// The saddle point near `p`, or `None` when the fit is not a saddle, leaves the image or moves
-/// further than `max_shift_px` from `p`.
+/// further than `max_shift_px` from `p`. The window is the disc of whole pixels within
+/// `3 sigma` of the estimate.
 pub(super) fn refine(img: &Gray<'_>, p: [f64; 2], params: &SaddleParams) -> Option<[f64; 2]> {
     let sigma = params.sigma_px;
     let radius = (3.0 * sigma).ceil();
-    let r2max = radius * radius;
     let inv2s2 = 1.0 / (2.0 * sigma * sigma);
-    let (w, h) = (img.width as f64, img.height as f64);
+    let side = 2 * radius as usize + 2;
+    let mut wx = vec![0.0f64; side];
     let mut c = p;
     for _ in 0..params.max_iterations {
-        if !(c[0] >= radius && c[1] >= radius && c[0] <= w - 1.0 - radius && c[1] <= h - 1.0 - radius)
-        {
+        if !(c[0].is_finite() && c[1].is_finite()) {
             return None;
         }
-        let mut ata = Matrix6::<f64>::zeros();
-        let mut atb = Vector6::<f64>::zeros();
-        let (x0, x1) = ((c[0] - radius).ceil() as isize, (c[0] + radius).floor() as isize);
-        let (y0, y1) = ((c[1] - radius).ceil() as isize, (c[1] + radius).floor() as isize);
-        for yi in y0..=y1 {
-            let y = yi as f64 - c[1];
-            for xi in x0..=x1 {
-                let x = xi as f64 - c[0];
-                let r2 = x * x + y * y;
-                if r2 > r2max {
-                    continue;
-                }
-                let wt = (-r2 * inv2s2).exp();
-                let v = f64::from(img.clamped(xi, yi));
-                let phi = Vector6::new(x * x, x * y, y * y, x, y, 1.0);
-                let wp = phi * wt;
-                ata += wp * phi.transpose();
-                atb += wp * v;
-            }
-        }
-        let sol = ata.cholesky()?.solve(&atb);
+        let sol = fit(img, c, radius, inv2s2, &mut wx)?;
         let (a, b, cc, d, e) = (sol[0], sol[1], sol[2], sol[3], sol[4]);
         let det = 4.0 * a * cc - b * b;
         if !(det < 0.0) {
@@ -76,7 +140,7 @@ pub(super) fn refine(img: &Gray<'_>, p: [f64; 2], params: &SaddleParams) -> Opti
         let step = (dx * dx + dy * dy).sqrt();
         let scale = if step > 1.0 { 1.0 / step } else { 1.0 };
         c = [c[0] + dx * scale, c[1] + dy * scale];
-        if (c[0] - p[0]).hypot(c[1] - p[1]) > params.max_shift_px {
+        if !((c[0] - p[0]).hypot(c[1] - p[1]) <= params.max_shift_px) {
             return None;
         }
         if step < params.epsilon_px {
@@ -129,6 +193,53 @@ mod tests {
             let err = (got[0] - c[0]).hypot(got[1] - c[1]);
             assert!(err < 0.02, "{c:?} angles {t1} {t2}: {got:?}, error {err}");
         }
+    }
+
+    /// The fit by accumulating `w phi phi^T` pixel by pixel, the plain version of [`fit`].
+    fn fit_plain(img: &Gray<'_>, c: [f64; 2], radius: f64, sigma: f64) -> Vector6<f64> {
+        let mut ata = Matrix6::<f64>::zeros();
+        let mut atb = Vector6::<f64>::zeros();
+        for yi in (c[1] - radius).ceil() as isize..=(c[1] + radius).floor() as isize {
+            for xi in (c[0] - radius).ceil() as isize..=(c[0] + radius).floor() as isize {
+                let (x, y) = (xi as f64 - c[0], yi as f64 - c[1]);
+                if x * x + y * y > radius * radius {
+                    continue;
+                }
+                let w = (-(x * x + y * y) / (2.0 * sigma * sigma)).exp();
+                let phi = Vector6::new(x * x, x * y, y * y, x, y, 1.0);
+                let v = f64::from(img.data[yi as usize * img.width + xi as usize]);
+                ata += phi * phi.transpose() * w;
+                atb += phi * (w * v);
+            }
+        }
+        ata.cholesky().unwrap().solve(&atb)
+    }
+
+    #[test]
+    fn fit_matches_plain_version() {
+        let data = x_corner(41, 41, [20.3, 19.6], 0.4, 2.1, 1.0);
+        let img = Gray {
+            data: &data,
+            width: 41,
+            height: 41,
+        };
+        let mut wx = vec![0.0; 20];
+        for (c, sigma) in [([20.0, 20.0], 2.0), ([19.37, 21.81], 1.5), ([22.5, 18.25], 3.0)] {
+            let radius = (3.0f64 * sigma).ceil();
+            let inv2s2 = 1.0 / (2.0 * sigma * sigma);
+            let fast = fit(&img, c, radius, inv2s2, &mut wx).unwrap();
+            let plain = fit_plain(&img, c, radius, sigma);
+            for k in 0..6 {
+                assert!(
+                    (fast[k] - plain[k]).abs() < 1e-9 * (1.0 + plain[k].abs()),
+                    "{c:?} sigma {sigma} coefficient {k}: {} vs {}",
+                    fast[k],
+                    plain[k]
+                );
+            }
+        }
+        // A window that leaves the image.
+        assert!(fit(&img, [2.0, 20.0], 6.0, 0.1, &mut wx).is_none());
     }
 
     #[test]

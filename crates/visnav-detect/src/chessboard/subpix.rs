@@ -174,8 +174,8 @@ pub(super) fn refine(
 mod tests {
     use super::*;
 
-    /// `getRectSubPix` one sample at a time through [`Gray::bilinear`] (double-checked plain
-    /// version of the fast inside path).
+    /// `getRectSubPix` against plain bilinear sampling ([`Gray::bilinear`]): equal up to
+    /// OpenCV's floor of 1e-4 on the horizontal weight (at most 1e-4 x 255 grey levels).
     #[test]
     fn rect_sub_pix_matches_bilinear_sampling() {
         let (w, h) = (30usize, 20usize);
@@ -192,7 +192,7 @@ mod tests {
                 for j in 0..7 {
                     let want = img.bilinear(c[0] - 3.0 + j as f32, c[1] - 2.0 + i as f32);
                     let got = patch[i * 7 + j];
-                    assert!((got - want).abs() < 1e-3, "{c:?} ({j},{i}): {got} vs {want}");
+                    assert!((got - want).abs() < 0.03, "{c:?} ({j},{i}): {got} vs {want}");
                 }
             }
         }
