@@ -463,7 +463,7 @@ pub struct ChessboardDetector {
     config: ChessboardConfig,
     ring: [(isize, isize); RING],
     gray: Vec<u8>,
-    rows: Vec<i32>,
+    rows: Vec<i16>,
     response: Vec<f32>,
     peaks: Vec<Peak>,
     candidates: Vec<Candidate>,

@@ -33,12 +33,14 @@ pub(super) fn ring_offsets(radius: u32) -> [(isize, isize); RING] {
 /// the same `radius`; `rows` is scratch.
 ///
 /// Each term of `R` is computed for a whole row at once (one pass per ring pair over aligned
-/// row slices, which the compiler vectorises), rather than pixel by pixel.
+/// row slices, which the compiler vectorises), rather than pixel by pixel, in 16-bit integers:
+/// `SR, DR <= 2040`, the ring's sum `<= 4080`, and `5 R = 5 (SR - DR) - |5 sum - 16 cross|`
+/// lies in `[-30600, 10200]`, so no intermediate leaves `i16` (eight lanes per SSE2 register).
 pub(super) fn chess_response(
     img: &Gray<'_>,
     ring: &[(isize, isize); RING],
     radius: usize,
-    rows: &mut Vec<i32>,
+    rows: &mut Vec<i16>,
     out: &mut Vec<f32>,
 ) {
     let (w, h) = (img.width, img.height);
@@ -82,8 +84,8 @@ pub(super) fn chess_response(
                 .zip(s[k].iter().zip(s[k + 8]))
                 .zip(s[k + 4].iter().zip(s[k + 12]));
             for (((o, t), (&a, &b)), (&c, &d)) in it {
-                let p = i32::from(a) + i32::from(b);
-                let q = i32::from(c) + i32::from(d);
+                let p = i16::from(a) + i16::from(b);
+                let q = i16::from(c) + i16::from(d);
                 *o += (p - q).abs();
                 *t += p + q;
             }
@@ -91,7 +93,7 @@ pub(super) fn chess_response(
         // DR: |s_k - s_k+8| for k < 8.
         for k in 0..8 {
             for (o, (&a, &b)) in dr.iter_mut().zip(s[k].iter().zip(s[k + 8])) {
-                *o += (i32::from(a) - i32::from(b)).abs();
+                *o += (i16::from(a) - i16::from(b)).abs();
             }
         }
         // R = SR - DR - |16 ring mean - 16 cross mean|, times 5 to keep the cross mean whole.
@@ -101,11 +103,17 @@ pub(super) fn chess_response(
             .zip(down)
             .zip(left.iter().zip(right))
             .map(|(((&c, &u), &d), (&l, &r))| {
-                i32::from(c) + i32::from(u) + i32::from(d) + i32::from(l) + i32::from(r)
+                i16::from(c) + i16::from(u) + i16::from(d) + i16::from(l) + i16::from(r)
             });
-        for ((((o, &a), &b), &t), x) in o.iter_mut().zip(sr.iter()).zip(dr.iter()).zip(sum.iter()).zip(cross) {
+        for ((((o, &a), &b), &t), x) in o
+            .iter_mut()
+            .zip(sr.iter())
+            .zip(dr.iter())
+            .zip(sum.iter())
+            .zip(cross)
+        {
             let r5 = 5 * (a - b) - (5 * t - 16 * x).abs();
-            *o = r5 as f32 * 0.2;
+            *o = f32::from(r5) * 0.2;
         }
     }
 }
@@ -244,6 +252,34 @@ mod tests {
             let plain = plain_response(&img, r);
             for (i, (a, b)) in fast.iter().zip(&plain).enumerate() {
                 assert!((a - b).abs() < 1e-3, "{w}x{h} r {r} at {i}: {a} vs {b}");
+            }
+        }
+    }
+
+    /// The extremes of every term (a full-contrast x-corner, a lone white pixel on black, a
+    /// black pixel on white, one-pixel stripes) against the plain version: no 16-bit overflow.
+    #[test]
+    fn extreme_images_match_plain_version() {
+        let (w, h) = (23usize, 23usize);
+        let patterns: [&dyn Fn(usize, usize) -> u8; 5] = [
+            &|x, y| if (x < 11) == (y < 11) { 255 } else { 0 },
+            &|x, y| if x == 11 && y == 11 { 255 } else { 0 },
+            &|x, y| if (x as i32 - 11).abs() <= 1 && (y as i32 - 11).abs() <= 1 { 0 } else { 255 },
+            &|x, _| if x % 2 == 0 { 255 } else { 0 },
+            &|x, y| if (x + y) % 2 == 0 { 255 } else { 0 },
+        ];
+        for (p, f) in patterns.iter().enumerate() {
+            let data: Vec<u8> = (0..w * h).map(|i| f(i % w, i / w)).collect();
+            let img = Gray {
+                data: &data,
+                width: w,
+                height: h,
+            };
+            let mut fast = Vec::new();
+            chess_response(&img, &ring_offsets(5), 5, &mut Vec::new(), &mut fast);
+            let plain = plain_response(&img, 5);
+            for (i, (a, b)) in fast.iter().zip(&plain).enumerate() {
+                assert!((a - b).abs() < 1e-3, "pattern {p} at {i}: {a} vs {b}");
             }
         }
     }
