@@ -464,7 +464,7 @@ pub struct ChessboardDetector {
     ring: [(isize, isize); RING],
     gray: Vec<u8>,
     rows: Vec<i16>,
-    response: Vec<f32>,
+    response: Vec<i16>,
     peaks: Vec<Peak>,
     candidates: Vec<Candidate>,
     grid: GridScratch,

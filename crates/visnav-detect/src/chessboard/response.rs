@@ -28,8 +28,8 @@ pub(super) fn ring_offsets(radius: u32) -> [(isize, isize); RING] {
     })
 }
 
-/// The response of every pixel into `out` (`width * height`, row-major): 0 within `radius` of
-/// the border, where the ring leaves the image. `ring` must come from [`ring_offsets`] with
+/// Five times the response of every pixel into `out` (`width * height`, row-major; `5 R` is a
+/// whole number): 0 within `radius` of the border, where the ring leaves the image. `ring` must come from [`ring_offsets`] with
 /// the same `radius`; `rows` is scratch.
 ///
 /// Each term of `R` is computed for a whole row at once (one pass per ring pair over aligned
@@ -41,11 +41,11 @@ pub(super) fn chess_response(
     ring: &[(isize, isize); RING],
     radius: usize,
     rows: &mut Vec<i16>,
-    out: &mut Vec<f32>,
+    out: &mut Vec<i16>,
 ) {
     let (w, h) = (img.width, img.height);
     out.clear();
-    out.resize(w * h, 0.0);
+    out.resize(w * h, 0);
     let r = radius.max(1);
     if w <= 2 * r || h <= 2 * r || img.data.len() < w * h {
         return;
@@ -112,8 +112,7 @@ pub(super) fn chess_response(
             .zip(sum.iter())
             .zip(cross)
         {
-            let r5 = 5 * (a - b) - (5 * t - 16 * x).abs();
-            *o = f32::from(r5) * 0.2;
+            *o = 5 * (a - b) - (5 * t - 16 * x).abs();
         }
     }
 }
@@ -131,9 +130,9 @@ pub(super) struct Peak {
 
 /// Pixels whose response exceeds `min_response` and is the largest in the
 /// `(2 nms_radius + 1)^2` window around them (ties go to the first in raster order), strongest
-/// first, at most `max_peaks`.
+/// first, at most `max_peaks`. `resp` holds `5 R` as [`chess_response`] writes it.
 pub(super) fn local_maxima(
-    resp: &[f32],
+    resp: &[i16],
     width: usize,
     height: usize,
     nms_radius: usize,
@@ -142,46 +141,69 @@ pub(super) fn local_maxima(
     out: &mut Vec<Peak>,
 ) {
     out.clear();
-    if resp.len() < width * height {
+    if resp.len() < width * height || width == 0 {
         return;
     }
+    // R > min_response  <=>  5 R > floor(5 min_response) for whole 5 R.
+    let thr = (5.0 * f64::from(min_response)).floor().min(f64::from(i16::MAX)) as i16;
     let k = nms_radius as isize;
+    const CHUNK: usize = 32;
     for y in 0..height {
         let row = &resp[y * width..(y + 1) * width];
-        for (x, &v) in row.iter().enumerate() {
-            if v <= min_response {
+        for (ci, chunk) in row.chunks(CHUNK).enumerate() {
+            // Most of the image is below the threshold: skip it a chunk at a time (a max
+            // reduction, which vectorises).
+            if chunk.iter().fold(i16::MIN, |a, &b| a.max(b)) <= thr {
                 continue;
             }
-            let mut is_max = true;
-            'win: for dy in -k..=k {
-                let yy = y as isize + dy;
-                if yy < 0 || yy >= height as isize {
+            for (xi, &v) in chunk.iter().enumerate() {
+                if v <= thr {
                     continue;
                 }
-                for dx in -k..=k {
-                    let xx = x as isize + dx;
-                    if xx < 0 || xx >= width as isize || (dx == 0 && dy == 0) {
-                        continue;
-                    }
-                    let u = resp[yy as usize * width + xx as usize];
-                    let earlier = dy < 0 || (dy == 0 && dx < 0);
-                    if u > v || (earlier && u == v) {
-                        is_max = false;
-                        break 'win;
-                    }
+                let x = ci * CHUNK + xi;
+                if is_window_max(resp, width, height, x, y, k, v) {
+                    out.push(Peak {
+                        x: x as u32,
+                        y: y as u32,
+                        response: f32::from(v) * 0.2,
+                    });
                 }
-            }
-            if is_max {
-                out.push(Peak {
-                    x: x as u32,
-                    y: y as u32,
-                    response: v,
-                });
             }
         }
     }
     out.sort_by(|a, b| b.response.total_cmp(&a.response));
     out.truncate(max_peaks);
+}
+
+/// Whether `v`, the response at `(x, y)`, beats every other in the window of radius `k`
+/// (strictly those before it in raster order).
+fn is_window_max(
+    resp: &[i16],
+    width: usize,
+    height: usize,
+    x: usize,
+    y: usize,
+    k: isize,
+    v: i16,
+) -> bool {
+    for dy in -k..=k {
+        let yy = y as isize + dy;
+        if yy < 0 || yy >= height as isize {
+            continue;
+        }
+        for dx in -k..=k {
+            let xx = x as isize + dx;
+            if xx < 0 || xx >= width as isize || (dx == 0 && dy == 0) {
+                continue;
+            }
+            let u = resp[yy as usize * width + xx as usize];
+            let earlier = dy < 0 || (dy == 0 && dx < 0);
+            if u > v || (earlier && u == v) {
+                return false;
+            }
+        }
+    }
+    true
 }
 
 #[cfg(test)]
@@ -251,6 +273,7 @@ mod tests {
             chess_response(&img, &ring_offsets(r as u32), r, &mut Vec::new(), &mut fast);
             let plain = plain_response(&img, r);
             for (i, (a, b)) in fast.iter().zip(&plain).enumerate() {
+                let a = f32::from(*a) / 5.0;
                 assert!((a - b).abs() < 1e-3, "{w}x{h} r {r} at {i}: {a} vs {b}");
             }
         }
@@ -279,6 +302,7 @@ mod tests {
             chess_response(&img, &ring_offsets(5), 5, &mut Vec::new(), &mut fast);
             let plain = plain_response(&img, 5);
             for (i, (a, b)) in fast.iter().zip(&plain).enumerate() {
+                let a = f32::from(*a) / 5.0;
                 assert!((a - b).abs() < 1e-3, "pattern {p} at {i}: {a} vs {b}");
             }
         }
@@ -294,7 +318,7 @@ mod tests {
         };
         let mut out = Vec::new();
         chess_response(&img, &ring_offsets(5), 5, &mut Vec::new(), &mut out);
-        assert_eq!(out, vec![0.0; 6]);
+        assert_eq!(out, vec![0; 6]);
     }
 
     #[test]
@@ -318,15 +342,50 @@ mod tests {
         local_maxima(&rx, w, h, 3, 100.0, 10, &mut peaks);
         assert_eq!(peaks.len(), 1, "{peaks:?}");
         assert!((peaks[0].x as i32 - 15).abs() <= 1 && (peaks[0].y as i32 - 15).abs() <= 1);
-        assert!(re.iter().all(|&v| v <= 0.0), "edge max {:?}", re.iter().copied().fold(f32::MIN, f32::max));
+        assert!(re.iter().all(|&v| v <= 0), "edge max {:?}", re.iter().max());
+    }
+
+    /// The chunked scan against a scan of every pixel (the plain version).
+    #[test]
+    fn maxima_match_a_scan_of_every_pixel() {
+        let (w, h) = (77usize, 41usize);
+        let mut s = 7u32;
+        let resp: Vec<i16> = (0..w * h)
+            .map(|_| {
+                s = s.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                // Mostly below the threshold, a few peaks and plateaus.
+                let r = (s >> 20) as i16;
+                if r > 3900 { r - 3800 } else { (r % 7) - 3 }
+            })
+            .collect();
+        for thr in [0.0f32, 3.0, 20.0] {
+            let mut got = Vec::new();
+            local_maxima(&resp, w, h, 2, thr, 10_000, &mut got);
+            let mut want = Vec::new();
+            for y in 0..h {
+                for x in 0..w {
+                    let v = resp[y * w + x];
+                    if f32::from(v) * 0.2 > thr && is_window_max(&resp, w, h, x, y, 2, v) {
+                        want.push(Peak {
+                            x: x as u32,
+                            y: y as u32,
+                            response: f32::from(v) * 0.2,
+                        });
+                    }
+                }
+            }
+            want.sort_by(|a, b| b.response.total_cmp(&a.response));
+            assert_eq!(got, want, "threshold {thr}");
+            assert!(!got.is_empty());
+        }
     }
 
     #[test]
     fn maxima_keep_one_of_a_plateau() {
         let (w, h) = (9usize, 7usize);
-        let mut resp = vec![0.0f32; w * h];
+        let mut resp = vec![0i16; w * h];
         for i in [3 * w + 3, 3 * w + 4, 4 * w + 3] {
-            resp[i] = 5.0;
+            resp[i] = 25;
         }
         let mut peaks = Vec::new();
         local_maxima(&resp, w, h, 2, 1.0, 10, &mut peaks);
