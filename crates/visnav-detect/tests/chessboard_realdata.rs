@@ -20,7 +20,10 @@ const DATA: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/../../../shared/realdata/opencv_stereo_chessboard_9x6"
 );
-const GOLDEN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/chessboard_9x6.json");
+const GOLDEN: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/golden/chessboard_9x6.json"
+);
 const PATTERN: PatternSize = PatternSize { cols: 9, rows: 6 };
 
 struct Golden {
@@ -42,7 +45,8 @@ fn points(v: &serde_json::Value) -> Option<Vec<Point2<f64>>> {
 }
 
 fn golden() -> Vec<Golden> {
-    let text = std::fs::read_to_string(GOLDEN).expect("golden file (tools/golden/gen_chessboard.py)");
+    let text =
+        std::fs::read_to_string(GOLDEN).expect("golden file (tools/golden/gen_chessboard.py)");
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     assert_eq!(v["opencv_version"], "5.1.0");
     let images = v["images"].as_array().unwrap();
@@ -135,7 +139,12 @@ fn every_board_opencv_finds_is_found_in_its_order() {
         found += 1;
         // The same order: each of our corners is nearest OpenCV's corner of the same index.
         for (k, p) in ours.iter().enumerate() {
-            assert_eq!(nearest(cv, p), k, "{}: our corner {k} is nearest another of OpenCV's", g.file);
+            assert_eq!(
+                nearest(cv, p),
+                k,
+                "{}: our corner {k} is nearest another of OpenCV's",
+                g.file
+            );
         }
         // OpenCV's corners before cornerSubPix are whole pixels where its quad corners were
         // not refined (right12's corner 50 at (60, 278), 4 px from both refiners and from SB),
@@ -152,7 +161,11 @@ fn every_board_opencv_finds_is_found_in_its_order() {
                 sb.as_ref().map_or(d, |sb| d.min((p - sb[k]).norm()))
             })
             .fold(0.0, f64::max);
-        assert!(max < 1.0, "{}: a corner {max:.2} px from OpenCV's of the same index", g.file);
+        assert!(
+            max < 1.0,
+            "{}: a corner {max:.2} px from OpenCV's of the same index",
+            g.file
+        );
         worst = worst.max(max);
     }
     eprintln!(
@@ -222,11 +235,17 @@ fn refined_corners_agree_with_opencv() {
     // the smaller boards (left02, right02: the window reaches the board's outer edge), and SB
     // and cornerSubPix differ by as much among themselves (7.6 px): the max is theirs. Measured:
     // 0.455 / 6.29 px and 0.302 / 1.75 px.
-    assert!(vs_subpix.rms() < 0.50 && vs_subpix.max < 6.6, "vs cornerSubPix");
+    assert!(
+        vs_subpix.rms() < 0.50 && vs_subpix.max < 6.6,
+        "vs cornerSubPix"
+    );
     assert!(vs_sb.rms() < 0.33 && vs_sb.max < 1.9, "vs SB");
     // Our cornerSubPix from our own detection lands on OpenCV's: the start differs, the fixed
     // point does not (JPEG decoding differences bound it). Measured 0.0017 / 0.021 px.
-    assert!(ours_subpix.rms() < 0.003 && ours_subpix.max < 0.03, "CornerSubPix refiner");
+    assert!(
+        ours_subpix.rms() < 0.003 && ours_subpix.max < 0.03,
+        "CornerSubPix refiner"
+    );
 }
 
 #[test]
@@ -268,13 +287,15 @@ fn corner_sub_pix_matches_opencv_on_a_lossless_image() {
     let start = points(&case["start"]).unwrap();
     let truth = points(&case["truth"]).unwrap();
     for c in case["cases"].as_array().unwrap() {
-        let win = [c["win"][0].as_u64().unwrap() as u32, c["win"][1].as_u64().unwrap() as u32];
+        let win = [
+            c["win"][0].as_u64().unwrap() as u32,
+            c["win"][1].as_u64().unwrap() as u32,
+        ];
         let zero = c["zero_zone"][0].as_i64().unwrap();
         let cfg = SubPixConfig {
             win,
-            zero_zone: (zero >= 0).then(|| {
-                [zero as u32, c["zero_zone"][1].as_i64().unwrap() as u32]
-            }),
+            zero_zone: (zero >= 0)
+                .then(|| [zero as u32, c["zero_zone"][1].as_i64().unwrap() as u32]),
             max_iterations: c["max_iter"].as_u64().unwrap() as u32,
             epsilon_px: c["eps"].as_f64().unwrap(),
         };

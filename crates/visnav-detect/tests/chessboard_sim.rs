@@ -57,7 +57,7 @@ fn board(print: Print) -> (AreaTexture, [f64; 2], Vec<[f64; 2]>) {
             (0..sx).map(move |i| {
                 if i < m || j < m || i >= sx - m || j >= sy - m {
                     0.95
-                } else if (i - m + j - m) % 2 == 0 {
+                } else if (i - m + j - m).is_multiple_of(2) {
                     print.dark
                 } else {
                     print.light
@@ -158,7 +158,12 @@ fn render_with(case: &Case, sensor: SensorConfig, seed: u64) -> (Image<u8>, Vec<
     .unwrap();
     let mut img = Image::default();
     let truth = renderer
-        .render_u8(&scene, &Isometry3::identity(), &mut SimRng::new(seed), &mut img)
+        .render_u8(
+            &scene,
+            &Isometry3::identity(),
+            &mut SimRng::new(seed),
+            &mut img,
+        )
         .unwrap();
     let kp = truth.quads[0]
         .keypoints_px
@@ -282,7 +287,11 @@ fn rendered_boards_are_found_in_order_at_the_truth() {
         // Index for index: OpenCV's order is the board's own (first corner at the top-left dark
         // square, rows along the long side), whatever its roll.
         let (rms, max, mean) = errors(&found, &truth);
-        assert!(max < 0.5, "{}: corner {max:.3} px from the truth (order?)", case.name);
+        assert!(
+            max < 0.5,
+            "{}: corner {max:.3} px from the truth (order?)",
+            case.name
+        );
         let start = raw.find(&img.view(), PATTERN).unwrap().unwrap();
         let mut sp11 = start.clone();
         corner_sub_pix(&img, &mut sp11, &SubPixConfig::default()).unwrap();
@@ -306,7 +315,11 @@ fn rendered_boards_are_found_in_order_at_the_truth() {
         all_n += 54;
         all_max = all_max.max(max);
         // Measured per case: RMS 0.009 to 0.020 px, max 0.017 to 0.043 px (low contrast).
-        assert!(rms < 0.03 && max < 0.06, "{}: saddle RMS {rms:.3} max {max:.3}", case.name);
+        assert!(
+            rms < 0.03 && max < 0.06,
+            "{}: saddle RMS {rms:.3} max {max:.3}",
+            case.name
+        );
     }
     let rms = (all_rms2 / all_n as f64).sqrt();
     eprintln!("saddle refiner over all cases: RMS {rms:.3} px, max {all_max:.3} px");
@@ -360,8 +373,14 @@ fn saddle_refiner_bias_is_below_corner_sub_pix() {
         "noise-free, all cases: saddle RMS {rs:.4} max {smax:.4} px; cornerSubPix 11 RMS {rc:.4} max {cmax:.4}; 5 RMS {r5:.4} max {c5max:.4}"
     );
     // Measured: saddle 0.0081 / 0.021 px, cornerSubPix (5, 5) 0.027 / 0.043, (11, 11) 0.12 / 1.37.
-    assert!(rs < 0.012 && smax < 0.03, "saddle bias RMS {rs:.4} max {smax:.4}");
-    assert!(rs < 0.5 * r5 && smax < 0.6 * c5max, "saddle bias not below cornerSubPix's");
+    assert!(
+        rs < 0.012 && smax < 0.03,
+        "saddle bias RMS {rs:.4} max {smax:.4}"
+    );
+    assert!(
+        rs < 0.5 * r5 && smax < 0.6 * c5max,
+        "saddle bias not below cornerSubPix's"
+    );
 }
 
 #[test]
@@ -370,7 +389,11 @@ fn no_board_on_terrain_or_noise() {
     let (_, left, right) = visnav_sim::lander::scenario_ground_pair(7).unwrap();
     for (name, img) in [("terrain left", &left), ("terrain right", &right)] {
         for pattern in [PATTERN, PatternSize { cols: 4, rows: 3 }] {
-            assert_eq!(find_corners(img, pattern, &cfg).unwrap(), None, "{name} {pattern:?}");
+            assert_eq!(
+                find_corners(img, pattern, &cfg).unwrap(),
+                None,
+                "{name} {pattern:?}"
+            );
         }
     }
     let mut s = 12345u32;
@@ -382,7 +405,11 @@ fn no_board_on_terrain_or_noise() {
         .collect();
     let img = Image::from_vec(640, 480, 1, noise).unwrap();
     for pattern in [PATTERN, PatternSize { cols: 3, rows: 3 }] {
-        assert_eq!(find_corners(&img, pattern, &cfg).unwrap(), None, "noise {pattern:?}");
+        assert_eq!(
+            find_corners(&img, pattern, &cfg).unwrap(),
+            None,
+            "noise {pattern:?}"
+        );
     }
 }
 

@@ -68,7 +68,7 @@ fn norm(a: [f32; 2]) -> f32 {
 pub(super) fn shares_edge(img: &Gray<'_>, a: [f32; 2], b: [f32; 2], min_contrast: f32) -> bool {
     let d = sub(b, a);
     let len = norm(d);
-    if !(len > 1.0) {
+    if len.is_nan() || len <= 1.0 {
         return false;
     }
     let off = (0.2 * len).clamp(1.5, 8.0) / len;
@@ -193,7 +193,11 @@ fn grow(cands: &[Candidate], seed: usize, params: &GridParams, scratch: &mut Gri
             let cos = (dot(d, eu) / (norm(d) * norm(eu))).abs();
             if cos < best {
                 best = cos;
-                ev = if cross(eu, d) > 0.0 { d } else { [-d[0], -d[1]] };
+                ev = if cross(eu, d) > 0.0 {
+                    d
+                } else {
+                    [-d[0], -d[1]]
+                };
             }
         }
     }
@@ -315,10 +319,10 @@ pub(super) fn find_board(
         for &m in &scratch.members {
             scratch.tried[m as usize] = true;
         }
-        if scratch.members.len() >= cols * rows {
-            if let Some(b) = select_window(img, cands, cols, rows, params, scratch) {
-                return Some(b);
-            }
+        if scratch.members.len() >= cols * rows
+            && let Some(b) = select_window(img, cands, cols, rows, params, scratch)
+        {
+            return Some(b);
         }
         // Labels are per component: clear this one's before the next seed.
         for &m in &scratch.members {
@@ -397,7 +401,11 @@ fn select_window(
     let mut g = Vec::with_capacity(cols * rows);
     for r in 0..rows {
         for c in 0..cols {
-            let (i, j) = if transposed { (oi + r, oj + c) } else { (oi + c, oj + r) };
+            let (i, j) = if transposed {
+                (oi + r, oj + c)
+            } else {
+                (oi + c, oj + r)
+            };
             g.push(cands.get(at(i, j)? as usize)?.p);
         }
     }

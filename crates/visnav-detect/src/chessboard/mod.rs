@@ -162,8 +162,7 @@ pub struct PatternSize {
 impl PatternSize {
     /// Checks both sides are at least 3 (as OpenCV requires) and the total at most 10 000.
     pub fn validate(&self) -> Result<(), ChessboardError> {
-        if self.cols < 3 || self.rows < 3 || u64::from(self.cols) * u64::from(self.rows) > 10_000
-        {
+        if self.cols < 3 || self.rows < 3 || u64::from(self.cols) * u64::from(self.rows) > 10_000 {
             return Err(ChessboardError::InvalidPattern {
                 cols: self.cols,
                 rows: self.rows,
@@ -275,8 +274,16 @@ impl Default for SubPixConfig {
 impl SubPixConfig {
     /// Checks every field's range.
     pub fn validate(&self) -> Result<(), ChessboardError> {
-        for (field, v) in [("subpix.win[0]", self.win[0]), ("subpix.win[1]", self.win[1])] {
-            check(field, f64::from(v), (1..=100).contains(&v), "must be 1..=100")?;
+        for (field, v) in [
+            ("subpix.win[0]", self.win[0]),
+            ("subpix.win[1]", self.win[1]),
+        ] {
+            check(
+                field,
+                f64::from(v),
+                (1..=100).contains(&v),
+                "must be 1..=100",
+            )?;
         }
         check(
             "subpix.max_iterations",
@@ -373,7 +380,12 @@ impl Default for ChessboardConfig {
     }
 }
 
-fn check(field: &'static str, value: f64, ok: bool, why: &'static str) -> Result<(), ChessboardError> {
+fn check(
+    field: &'static str,
+    value: f64,
+    ok: bool,
+    why: &'static str,
+) -> Result<(), ChessboardError> {
     if ok {
         Ok(())
     } else {
@@ -737,6 +749,9 @@ mod tests {
         let mut c = [Point2::new(5.0, 5.0)];
         assert!(corner_sub_pix(&tiny, &mut c, &SubPixConfig::default()).is_err());
         let mut far = [Point2::new(f64::NAN, 1e300)];
-        assert_eq!(refine_saddle(&tiny, &mut far, &SaddleConfig::default()).unwrap(), 0);
+        assert_eq!(
+            refine_saddle(&tiny, &mut far, &SaddleConfig::default()).unwrap(),
+            0
+        );
     }
 }

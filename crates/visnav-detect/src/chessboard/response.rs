@@ -24,7 +24,10 @@ pub(super) fn ring_offsets(radius: u32) -> [(isize, isize); RING] {
     let r = f64::from(radius);
     std::array::from_fn(|n| {
         let a = std::f64::consts::TAU * n as f64 / RING as f64;
-        ((r * a.cos()).round() as isize, (r * a.sin()).round() as isize)
+        (
+            (r * a.cos()).round() as isize,
+            (r * a.sin()).round() as isize,
+        )
     })
 }
 
@@ -68,8 +71,7 @@ pub(super) fn chess_response(
         let Some(o) = out.get_mut(y * w + r..y * w + r + n) else {
             continue;
         };
-        if s.iter().any(|v| v.len() != n)
-            || [c, up, down, left, right].iter().any(|v| v.len() != n)
+        if s.iter().any(|v| v.len() != n) || [c, up, down, left, right].iter().any(|v| v.len() != n)
         {
             continue;
         }
@@ -97,14 +99,11 @@ pub(super) fn chess_response(
             }
         }
         // R = SR - DR - |16 ring mean - 16 cross mean|, times 5 to keep the cross mean whole.
-        let cross = c
-            .iter()
-            .zip(up)
-            .zip(down)
-            .zip(left.iter().zip(right))
-            .map(|(((&c, &u), &d), (&l, &r))| {
+        let cross = c.iter().zip(up).zip(down).zip(left.iter().zip(right)).map(
+            |(((&c, &u), &d), (&l, &r))| {
                 i16::from(c) + i16::from(u) + i16::from(d) + i16::from(l) + i16::from(r)
-            });
+            },
+        );
         for ((((o, &a), &b), &t), x) in o
             .iter_mut()
             .zip(sr.iter())
@@ -145,7 +144,9 @@ pub(super) fn local_maxima(
         return;
     }
     // R > min_response  <=>  5 R > floor(5 min_response) for whole 5 R.
-    let thr = (5.0 * f64::from(min_response)).floor().min(f64::from(i16::MAX)) as i16;
+    let thr = (5.0 * f64::from(min_response))
+        .floor()
+        .min(f64::from(i16::MAX)) as i16;
     let k = nms_radius as isize;
     const CHUNK: usize = 32;
     for y in 0..height {
@@ -262,7 +263,12 @@ mod tests {
 
     #[test]
     fn response_matches_plain_version() {
-        for (w, h, r) in [(40usize, 30usize, 5usize), (11, 11, 5), (12, 9, 3), (64, 48, 7)] {
+        for (w, h, r) in [
+            (40usize, 30usize, 5usize),
+            (11, 11, 5),
+            (12, 9, 3),
+            (64, 48, 7),
+        ] {
             let data = noise_image(w, h, (w * h + r) as u32);
             let img = Gray {
                 data: &data,
@@ -287,7 +293,13 @@ mod tests {
         let patterns: [&dyn Fn(usize, usize) -> u8; 5] = [
             &|x, y| if (x < 11) == (y < 11) { 255 } else { 0 },
             &|x, y| if x == 11 && y == 11 { 255 } else { 0 },
-            &|x, y| if (x as i32 - 11).abs() <= 1 && (y as i32 - 11).abs() <= 1 { 0 } else { 255 },
+            &|x, y| {
+                if (x as i32 - 11).abs() <= 1 && (y as i32 - 11).abs() <= 1 {
+                    0
+                } else {
+                    255
+                }
+            },
             &|x, _| if x % 2 == 0 { 255 } else { 0 },
             &|x, y| if (x + y) % 2 == 0 { 255 } else { 0 },
         ];
@@ -336,8 +348,28 @@ mod tests {
         let mut rx = Vec::new();
         let mut re = Vec::new();
         let ring = ring_offsets(5);
-        chess_response(&Gray { data: &x, width: w, height: h }, &ring, 5, &mut Vec::new(), &mut rx);
-        chess_response(&Gray { data: &e, width: w, height: h }, &ring, 5, &mut Vec::new(), &mut re);
+        chess_response(
+            &Gray {
+                data: &x,
+                width: w,
+                height: h,
+            },
+            &ring,
+            5,
+            &mut Vec::new(),
+            &mut rx,
+        );
+        chess_response(
+            &Gray {
+                data: &e,
+                width: w,
+                height: h,
+            },
+            &ring,
+            5,
+            &mut Vec::new(),
+            &mut re,
+        );
         let mut peaks = Vec::new();
         local_maxima(&rx, w, h, 3, 100.0, 10, &mut peaks);
         assert_eq!(peaks.len(), 1, "{peaks:?}");
@@ -389,6 +421,13 @@ mod tests {
         }
         let mut peaks = Vec::new();
         local_maxima(&resp, w, h, 2, 1.0, 10, &mut peaks);
-        assert_eq!(peaks, vec![Peak { x: 3, y: 3, response: 5.0 }]);
+        assert_eq!(
+            peaks,
+            vec![Peak {
+                x: 3,
+                y: 3,
+                response: 5.0
+            }]
+        );
     }
 }

@@ -49,8 +49,14 @@ fn fit(
     inv2s2: f64,
     wx: &mut [f64],
 ) -> Option<Vector6<f64>> {
-    let (x0, x1) = ((c[0] - radius).ceil() as isize, (c[0] + radius).floor() as isize);
-    let (y0, y1) = ((c[1] - radius).ceil() as isize, (c[1] + radius).floor() as isize);
+    let (x0, x1) = (
+        (c[0] - radius).ceil() as isize,
+        (c[0] + radius).floor() as isize,
+    );
+    let (y0, y1) = (
+        (c[1] - radius).ceil() as isize,
+        (c[1] + radius).floor() as isize,
+    );
     if x0 < 0 || y0 < 0 || x1 < x0 || y1 < y0 {
         return None;
     }
@@ -68,7 +74,10 @@ fn fit(
     for yi in y0..=y1 {
         let y = yi as f64 - c[1];
         let half = (radius * radius - y * y).max(0.0).sqrt();
-        let (xa, xb) = ((c[0] - half).ceil() as isize, (c[0] + half).floor() as isize);
+        let (xa, xb) = (
+            (c[0] - half).ceil() as isize,
+            (c[0] + half).floor() as isize,
+        );
         if xb < xa {
             continue;
         }
@@ -131,7 +140,7 @@ pub(super) fn refine(img: &Gray<'_>, p: [f64; 2], params: &SaddleParams) -> Opti
         let sol = fit(img, c, radius, inv2s2, &mut wx)?;
         let (a, b, cc, d, e) = (sol[0], sol[1], sol[2], sol[3], sol[4]);
         let det = 4.0 * a * cc - b * b;
-        if !(det < 0.0) {
+        if det.is_nan() || det >= 0.0 {
             return None;
         }
         let dx = -(2.0 * cc * d - b * e) / det;
@@ -140,7 +149,8 @@ pub(super) fn refine(img: &Gray<'_>, p: [f64; 2], params: &SaddleParams) -> Opti
         let step = (dx * dx + dy * dy).sqrt();
         let scale = if step > 1.0 { 1.0 / step } else { 1.0 };
         c = [c[0] + dx * scale, c[1] + dy * scale];
-        if !((c[0] - p[0]).hypot(c[1] - p[1]) <= params.max_shift_px) {
+        let shift = (c[0] - p[0]).hypot(c[1] - p[1]);
+        if shift.is_nan() || shift > params.max_shift_px {
             return None;
         }
         if step < params.epsilon_px {
@@ -224,7 +234,11 @@ mod tests {
             height: 41,
         };
         let mut wx = vec![0.0; 20];
-        for (c, sigma) in [([20.0, 20.0], 2.0), ([19.37, 21.81], 1.5), ([22.5, 18.25], 3.0)] {
+        for (c, sigma) in [
+            ([20.0, 20.0], 2.0),
+            ([19.37, 21.81], 1.5),
+            ([22.5, 18.25], 3.0),
+        ] {
             let radius = (3.0f64 * sigma).ceil();
             let inv2s2 = 1.0 / (2.0 * sigma * sigma);
             let fast = fit(&img, c, radius, inv2s2, &mut wx).unwrap();

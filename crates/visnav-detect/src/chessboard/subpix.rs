@@ -57,10 +57,8 @@ fn rect_sub_pix(img: &Gray<'_>, c: [f32; 2], pw: usize, ph: usize, patch: &mut V
     let (fx, fy) = (ox.floor(), oy.floor());
     let (ix, iy) = (fx as isize, fy as isize);
     patch.clear();
-    let inside = ix >= 0
-        && iy >= 0
-        && ((ix as usize) + pw) < img.width
-        && ((iy as usize) + ph) < img.height;
+    let inside =
+        ix >= 0 && iy >= 0 && ((ix as usize) + pw) < img.width && ((iy as usize) + ph) < img.height;
     if inside {
         let a = (ox - fx).max(1e-4);
         let b = oy - fy;
@@ -154,7 +152,9 @@ pub(super) fn refine(
             (f64::from(ci[0]) + c * scale * bb1 - b * scale * bb2) as f32,
             (f64::from(ci[1]) - b * scale * bb1 + a * scale * bb2) as f32,
         ];
-        let err = f64::from((next[0] - ci[0]) * (next[0] - ci[0]) + (next[1] - ci[1]) * (next[1] - ci[1]));
+        let err = f64::from(
+            (next[0] - ci[0]) * (next[0] - ci[0]) + (next[1] - ci[1]) * (next[1] - ci[1]),
+        );
         ci = next;
         if ci[0] < 0.0 || ci[0] >= img.width as f32 || ci[1] < 0.0 || ci[1] >= img.height as f32 {
             break;
@@ -192,7 +192,10 @@ mod tests {
                 for j in 0..7 {
                     let want = img.bilinear(c[0] - 3.0 + j as f32, c[1] - 2.0 + i as f32);
                     let got = patch[i * 7 + j];
-                    assert!((got - want).abs() < 0.03, "{c:?} ({j},{i}): {got} vs {want}");
+                    assert!(
+                        (got - want).abs() < 0.03,
+                        "{c:?} ({j},{i}): {got} vs {want}"
+                    );
                 }
             }
         }
