@@ -117,6 +117,8 @@ struct Case {
     /// An occluder over part of the border: (centre in the board's frame x, y, size w, h), 5 cm
     /// in front of the board.
     occluder: Option<[f64; 4]>,
+    /// Defocus blur of the sensor model, pixels (standard deviation; 0: the lens's 0.7 px only).
+    defocus_px: f64,
 }
 
 /// Renders `case` with `sensor` and returns the image and the true corners.
@@ -178,7 +180,11 @@ fn render_with(case: &Case, sensor: SensorConfig, seed: u64) -> (Image<u8>, Vec<
 
 /// Renders `case` with the noisy sensor (read and shot noise).
 fn render(case: &Case, seed: u64) -> (Image<u8>, Vec<Point2<f64>>) {
-    render_with(case, SensorConfig::noisy(), seed)
+    let sensor = SensorConfig {
+        defocus_sigma_px: case.defocus_px,
+        ..SensorConfig::noisy()
+    };
+    render_with(case, sensor, seed)
 }
 
 fn cases() -> Vec<Case> {
@@ -190,6 +196,7 @@ fn cases() -> Vec<Case> {
             world_from_board: upright([0.01, -0.005, 0.6], 0.05, 0.0, 0.0),
             sky: 0.4,
             occluder: None,
+            defocus_px: 0.0,
         },
         Case {
             name: "roll 90 deg",
@@ -197,6 +204,7 @@ fn cases() -> Vec<Case> {
             world_from_board: upright([0.0, 0.01, 0.6], PI / 2.0 + 0.1, 0.2, 0.0),
             sky: 0.4,
             occluder: None,
+            defocus_px: 0.0,
         },
         Case {
             name: "roll 180 deg",
@@ -204,6 +212,7 @@ fn cases() -> Vec<Case> {
             world_from_board: upright([-0.01, 0.0, 0.6], PI - 0.15, 0.0, 0.25),
             sky: 0.4,
             occluder: None,
+            defocus_px: 0.0,
         },
         Case {
             name: "tilt 60 deg",
@@ -211,6 +220,7 @@ fn cases() -> Vec<Case> {
             world_from_board: upright([0.0, 0.0, 0.5], 0.1, 60f64.to_radians(), 0.0),
             sky: 0.4,
             occluder: None,
+            defocus_px: 0.0,
         },
         Case {
             name: "yaw 60 deg, roll 30",
@@ -218,6 +228,7 @@ fn cases() -> Vec<Case> {
             world_from_board: upright([0.0, 0.0, 0.5], 0.5, 0.0, 60f64.to_radians()),
             sky: 0.4,
             occluder: None,
+            defocus_px: 0.0,
         },
         Case {
             name: "low contrast 0.3-0.6",
@@ -229,6 +240,7 @@ fn cases() -> Vec<Case> {
             world_from_board: upright([0.02, 0.0, 0.65], -0.3, 0.3, 0.2),
             sky: 0.45,
             occluder: None,
+            defocus_px: 0.0,
         },
         Case {
             name: "no border, dark ground",
@@ -239,6 +251,7 @@ fn cases() -> Vec<Case> {
             world_from_board: upright([0.0, 0.0, 0.55], 0.2, -0.4, 0.3),
             sky: 0.05,
             occluder: None,
+            defocus_px: 0.0,
         },
         Case {
             name: "border occluded",
@@ -248,6 +261,39 @@ fn cases() -> Vec<Case> {
             world_from_board: upright([0.0, 0.0, 0.6], 0.15, 0.25, -0.2),
             sky: 0.4,
             occluder: Some([-0.115, 0.0, 0.05, 0.26]),
+            defocus_px: 0.0,
+        },
+        Case {
+            name: "far 2.5 m, 8 px squares",
+            print: CLASSIC,
+            world_from_board: upright([0.05, 0.02, 2.5], 0.3, 0.2, 0.2),
+            sky: 0.4,
+            occluder: None,
+            defocus_px: 0.0,
+        },
+        Case {
+            name: "near 0.32 m, 60 px",
+            print: CLASSIC,
+            world_from_board: upright([0.0, 0.0, 0.32], 0.1, 0.2, 0.1),
+            sky: 0.4,
+            occluder: None,
+            defocus_px: 0.0,
+        },
+        Case {
+            name: "tilt 70 deg",
+            print: CLASSIC,
+            world_from_board: upright([0.0, 0.0, 0.45], 0.1, 70f64.to_radians(), 0.0),
+            sky: 0.4,
+            occluder: None,
+            defocus_px: 0.0,
+        },
+        Case {
+            name: "defocus 2 px",
+            print: CLASSIC,
+            world_from_board: upright([0.0, 0.01, 0.7], -0.2, 0.3, -0.3),
+            sky: 0.4,
+            occluder: None,
+            defocus_px: 2.0,
         },
     ]
 }
@@ -342,7 +388,11 @@ fn saddle_refiner_bias_is_below_corner_sub_pix() {
     let (mut s2, mut c2, mut c52, mut n) = (0.0, 0.0, 0.0, 0.0);
     let (mut smax, mut cmax, mut c5max) = (0.0f64, 0.0f64, 0.0f64);
     for (i, case) in cases().iter().enumerate() {
-        let (img, truth) = render_with(case, SensorConfig::default(), 200 + i as u64);
+        let sensor = SensorConfig {
+            defocus_sigma_px: case.defocus_px,
+            ..SensorConfig::default()
+        };
+        let (img, truth) = render_with(case, sensor, 200 + i as u64);
         let saddle = det.find(&img.view(), PATTERN).unwrap().unwrap();
         let start = raw.find(&img.view(), PATTERN).unwrap().unwrap();
         let mut sp = start.clone();
