@@ -43,6 +43,8 @@ pub(super) struct GridScratch {
     members: Vec<u32>,
     dense: Vec<Option<u32>>,
     order: Vec<u32>,
+    window: Vec<[f32; 2]>,
+    cells: Vec<f32>,
 }
 
 const NONE: u32 = u32::MAX;
@@ -272,13 +274,8 @@ fn cell_value(img: &Gray<'_>, q: [[f32; 2]; 4]) -> f32 {
     s / 5.0
 }
 
-/// The found board: corner positions in OpenCV's order.
-pub(super) struct Board {
-    pub corners: Vec<[f32; 2]>,
-}
-
-/// Finds a complete `cols x rows` grid of candidates and orders it as OpenCV does; `None` when
-/// no seed grows one.
+/// Finds a complete `cols x rows` grid of candidates and writes its corners to `out` in
+/// OpenCV's order; false (and `out` empty) when no seed grows one.
 pub(super) fn find_board(
     img: &Gray<'_>,
     cands: &[Candidate],
@@ -286,10 +283,12 @@ pub(super) fn find_board(
     rows: usize,
     params: &GridParams,
     scratch: &mut GridScratch,
-) -> Option<Board> {
+    out: &mut Vec<[f32; 2]>,
+) -> bool {
+    out.clear();
     let n = cands.len();
     if n < cols * rows {
-        return None;
+        return false;
     }
     link_neighbours(img, cands, params, scratch);
     scratch.label.clear();
@@ -320,16 +319,17 @@ pub(super) fn find_board(
             scratch.tried[m as usize] = true;
         }
         if scratch.members.len() >= cols * rows
-            && let Some(b) = select_window(img, cands, cols, rows, params, scratch)
+            && select_window(img, cands, cols, rows, params, scratch, out)
         {
-            return Some(b);
+            return true;
         }
         // Labels are per component: clear this one's before the next seed.
         for &m in &scratch.members {
             scratch.label[m as usize] = None;
         }
     }
-    None
+    out.clear();
+    false
 }
 
 /// The complete `cols x rows` window of the labelled component with the highest summed
@@ -341,19 +341,25 @@ fn select_window(
     rows: usize,
     params: &GridParams,
     scratch: &mut GridScratch,
-) -> Option<Board> {
-    let labels: Vec<(i32, i32)> = scratch
-        .members
-        .iter()
-        .filter_map(|&m| scratch.label[m as usize])
-        .collect();
-    let i0 = labels.iter().map(|l| l.0).min()?;
-    let i1 = labels.iter().map(|l| l.0).max()?;
-    let j0 = labels.iter().map(|l| l.1).min()?;
-    let j1 = labels.iter().map(|l| l.1).max()?;
+    out: &mut Vec<[f32; 2]>,
+) -> bool {
+    let labels = || {
+        scratch
+            .members
+            .iter()
+            .filter_map(|&m| scratch.label[m as usize])
+    };
+    let (Some(i0), Some(i1), Some(j0), Some(j1)) = (
+        labels().map(|l| l.0).min(),
+        labels().map(|l| l.0).max(),
+        labels().map(|l| l.1).min(),
+        labels().map(|l| l.1).max(),
+    ) else {
+        return false;
+    };
     let (gw, gh) = ((i1 - i0 + 1) as usize, (j1 - j0 + 1) as usize);
     if gw.saturating_mul(gh) > 16 * cands.len().max(64) {
-        return None;
+        return false;
     }
     scratch.dense.clear();
     scratch.dense.resize(gw * gh, None);
@@ -396,9 +402,11 @@ fn select_window(
             break;
         }
     }
-    let (_, oi, oj, transposed) = best?;
-    // g[r][c]: row r, column c of the pattern (before choosing among the four flips).
-    let mut g = Vec::with_capacity(cols * rows);
+    let Some((_, oi, oj, transposed)) = best else {
+        return false;
+    };
+    // window[r * cols + c]: row r, column c of the pattern (before choosing among the flips).
+    scratch.window.clear();
     for r in 0..rows {
         for c in 0..cols {
             let (i, j) = if transposed {
@@ -406,10 +414,21 @@ fn select_window(
             } else {
                 (oi + c, oj + r)
             };
-            g.push(cands.get(at(i, j)? as usize)?.p);
+            match at(i, j).and_then(|m| cands.get(m as usize)) {
+                Some(cand) => scratch.window.push(cand.p),
+                None => return false,
+            }
         }
     }
-    order_board(img, &g, cols, rows, params.min_edge_contrast)
+    order_board(
+        img,
+        &scratch.window,
+        cols,
+        rows,
+        params.min_edge_contrast,
+        &mut scratch.cells,
+        out,
+    )
 }
 
 /// Checks that adjacent cells alternate and picks OpenCV's order among the grid's flips:
@@ -422,13 +441,16 @@ fn order_board(
     cols: usize,
     rows: usize,
     min_contrast: f32,
-) -> Option<Board> {
+    cells: &mut Vec<f32>,
+    out: &mut Vec<[f32; 2]>,
+) -> bool {
+    out.clear();
     if cols < 2 || rows < 2 || g.len() != cols * rows {
-        return None;
+        return false;
     }
     let (cw, ch) = (cols - 1, rows - 1);
     let p = |r: usize, c: usize| g.get(r * cols + c).copied().unwrap_or([0.0; 2]);
-    let mut cells = Vec::with_capacity(cw * ch);
+    cells.clear();
     for r in 0..ch {
         for c in 0..cw {
             cells.push(cell_value(
@@ -456,7 +478,7 @@ fn order_board(
                     let u = cells[rr * cw + cc];
                     let step = if dark(r, c) { u - v } else { v - u };
                     if step < min_contrast {
-                        return None;
+                        return false;
                     }
                 }
             }
@@ -484,15 +506,16 @@ fn order_board(
             best = Some(key);
         }
     }
-    let (_, _, flip) = best?;
-    let mut corners = Vec::with_capacity(cols * rows);
+    let Some((_, _, flip)) = best else {
+        return false;
+    };
     for r in 0..rows {
         for c in 0..cols {
-            corners.push(p(
+            out.push(p(
                 if flip[0] { rows - 1 - r } else { r },
                 if flip[1] { cols - 1 - c } else { c },
             ));
         }
     }
-    Some(Board { corners })
+    true
 }

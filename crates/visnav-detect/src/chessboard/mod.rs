@@ -480,6 +480,9 @@ pub struct ChessboardDetector {
     peaks: Vec<Peak>,
     candidates: Vec<Candidate>,
     grid: GridScratch,
+    board: Vec<[f32; 2]>,
+    weights: Vec<f64>,
+    mask: Vec<f32>,
     patch: Vec<f32>,
 }
 
@@ -496,6 +499,9 @@ impl ChessboardDetector {
             peaks: Vec::new(),
             candidates: Vec::new(),
             grid: GridScratch::default(),
+            board: Vec::new(),
+            weights: Vec::new(),
+            mask: Vec::new(),
             patch: Vec::new(),
         })
     }
@@ -516,6 +522,24 @@ impl ChessboardDetector {
         image: &ImageView<'_, u8>,
         pattern: PatternSize,
     ) -> Result<Option<Vec<Point2<f64>>>, ChessboardError> {
+        let mut corners = Vec::with_capacity(pattern.count());
+        Ok(self
+            .find_into(image, pattern, &mut corners)?
+            .then_some(corners))
+    }
+
+    /// [`Self::find`] into `corners` (cleared first, left empty when no board is found), so that
+    /// a stream of frames allocates nothing; returns whether the board was found.
+    ///
+    /// # Errors
+    /// As [`Self::find`].
+    pub fn find_into(
+        &mut self,
+        image: &ImageView<'_, u8>,
+        pattern: PatternSize,
+        corners: &mut Vec<Point2<f64>>,
+    ) -> Result<bool, ChessboardError> {
+        corners.clear();
         pattern.validate()?;
         if image.channels() != 1 {
             return Err(ChessboardError::NotGrey {
@@ -528,7 +552,7 @@ impl ChessboardDetector {
             self.gray.extend_from_slice(row);
         }
         if self.gray.len() != w * h {
-            return Ok(None);
+            return Ok(false);
         }
         let gray = Gray {
             data: &self.gray,
@@ -557,26 +581,27 @@ impl ChessboardDetector {
             p: [p.x as f32, p.y as f32],
             response: p.response,
         }));
-        let Some(board) = grid::find_board(
+        if !grid::find_board(
             &gray,
             &self.candidates,
             pattern.cols as usize,
             pattern.rows as usize,
             &c.grid_params(),
             &mut self.grid,
-        ) else {
-            return Ok(None);
-        };
-        let mut corners: Vec<Point2<f64>> = board
-            .corners
-            .iter()
-            .map(|p| Point2::new(f64::from(p[0]), f64::from(p[1])))
-            .collect();
+            &mut self.board,
+        ) {
+            return Ok(false);
+        }
+        corners.extend(
+            self.board
+                .iter()
+                .map(|p| Point2::new(f64::from(p[0]), f64::from(p[1]))),
+        );
         match &c.refiner {
             Refiner::Saddle(s) => {
                 let params = s.params();
-                for p in &mut corners {
-                    if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params) {
+                for p in corners.iter_mut() {
+                    if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params, &mut self.weights) {
                         *p = Point2::new(q[0], q[1]);
                     }
                 }
@@ -584,11 +609,11 @@ impl ChessboardDetector {
             Refiner::CornerSubPix(s) => {
                 if check_subpix_size(w, h, s).is_ok() {
                     let params = s.params();
-                    let mask = subpix::mask(&params);
-                    for p in &mut corners {
+                    subpix::mask_into(&params, &mut self.mask);
+                    for p in corners.iter_mut() {
                         let q = subpix::refine(
                             &gray,
-                            &mask,
+                            &self.mask,
                             &params,
                             [p.x as f32, p.y as f32],
                             &mut self.patch,
@@ -599,7 +624,7 @@ impl ChessboardDetector {
             }
             Refiner::None => {}
         }
-        Ok(Some(corners))
+        Ok(true)
     }
 }
 
@@ -658,7 +683,8 @@ pub fn corner_sub_pix(
     let gray = gray_of(image)?;
     check_subpix_size(gray.width, gray.height, config)?;
     let params = config.params();
-    let mask = subpix::mask(&params);
+    let mut mask = Vec::new();
+    subpix::mask_into(&params, &mut mask);
     let mut patch = Vec::new();
     for p in corners.iter_mut() {
         let q = subpix::refine(&gray, &mask, &params, [p.x as f32, p.y as f32], &mut patch);
@@ -681,9 +707,10 @@ pub fn refine_saddle(
     config.validate()?;
     let gray = gray_of(image)?;
     let params = config.params();
+    let mut weights = Vec::new();
     let mut refined = 0;
     for p in corners.iter_mut() {
-        if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params) {
+        if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params, &mut weights) {
             *p = Point2::new(q[0], q[1]);
             refined += 1;
         }

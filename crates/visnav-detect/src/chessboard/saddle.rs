@@ -126,18 +126,23 @@ fn fit(
 /// The saddle point near `p`, or `None` when the fit is not a saddle, leaves the image or moves
 /// further than `max_shift_px` from `p`. The window is the disc of whole pixels within
 /// `3 sigma` of the estimate.
-pub(super) fn refine(img: &Gray<'_>, p: [f64; 2], params: &SaddleParams) -> Option<[f64; 2]> {
+pub(super) fn refine(
+    img: &Gray<'_>,
+    p: [f64; 2],
+    params: &SaddleParams,
+    weights: &mut Vec<f64>,
+) -> Option<[f64; 2]> {
     let sigma = params.sigma_px;
     let radius = (3.0 * sigma).ceil();
     let inv2s2 = 1.0 / (2.0 * sigma * sigma);
-    let side = 2 * radius as usize + 2;
-    let mut wx = vec![0.0f64; side];
+    weights.clear();
+    weights.resize(2 * radius as usize + 2, 0.0);
     let mut c = p;
     for _ in 0..params.max_iterations {
         if !(c[0].is_finite() && c[1].is_finite()) {
             return None;
         }
-        let sol = fit(img, c, radius, inv2s2, &mut wx)?;
+        let sol = fit(img, c, radius, inv2s2, weights)?;
         let (a, b, cc, d, e) = (sol[0], sol[1], sol[2], sol[3], sol[4]);
         let det = 4.0 * a * cc - b * b;
         if det.is_nan() || det >= 0.0 {
@@ -199,7 +204,7 @@ mod tests {
                 width: 41,
                 height: 41,
             };
-            let got = refine(&img, [c[0].round(), c[1].round()], &params).unwrap();
+            let got = refine(&img, [c[0].round(), c[1].round()], &params, &mut Vec::new()).unwrap();
             let err = (got[0] - c[0]).hypot(got[1] - c[1]);
             assert!(err < 0.02, "{c:?} angles {t1} {t2}: {got:?}, error {err}");
         }
@@ -270,8 +275,8 @@ mod tests {
             epsilon_px: 1e-3,
             max_shift_px: 3.0,
         };
-        assert_eq!(refine(&img, [15.0, 15.0], &params), None);
+        assert_eq!(refine(&img, [15.0, 15.0], &params, &mut Vec::new()), None);
         // Too near the border for the window.
-        assert_eq!(refine(&img, [2.0, 15.0], &params), None);
+        assert_eq!(refine(&img, [2.0, 15.0], &params, &mut Vec::new()), None);
     }
 }

@@ -21,11 +21,12 @@ pub(super) struct SubPixParams {
     pub epsilon_px: f64,
 }
 
-/// The Gaussian window of `cornerSubPix`, row-major `(2 win_y + 1) x (2 win_x + 1)`.
-pub(super) fn mask(params: &SubPixParams) -> Vec<f32> {
+/// The Gaussian window of `cornerSubPix` into `m`, row-major `(2 win_y + 1) x (2 win_x + 1)`.
+pub(super) fn mask_into(params: &SubPixParams, m: &mut Vec<f32>) {
     let [wx, wy] = params.win;
     let (ww, wh) = (2 * wx + 1, 2 * wy + 1);
-    let mut m = vec![0.0f32; ww * wh];
+    m.clear();
+    m.resize(ww * wh, 0.0);
     for i in 0..wh {
         let y = (i as f32 - wy as f32) / wy as f32;
         let vy = (-y * y).exp();
@@ -44,7 +45,6 @@ pub(super) fn mask(params: &SubPixParams) -> Vec<f32> {
             }
         }
     }
-    m
 }
 
 /// `getRectSubPix` into `patch` (`pw x ph`) centred on `c`, replicated border. Inside the image
@@ -209,7 +209,8 @@ mod tests {
             max_iterations: 10,
             epsilon_px: 0.01,
         };
-        let m = mask(&p);
+        let mut m = Vec::new();
+        mask_into(&p, &mut m);
         assert_eq!(m.len(), 15);
         assert_eq!(m[7], 0.0);
         assert!((m[0] - (-1.0f32).exp() * (-1.0f32).exp()).abs() < 1e-6);
