@@ -26,6 +26,28 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 GOLDEN = os.path.join(ROOT, "crates", "visnav-calib", "tests", "golden")
 
 
+def solve_with_warp(g, side):
+    """mrcal's default solve (board warp fitted) of one camera; its intrinsics and the warp."""
+    with tempfile.TemporaryDirectory() as tmp:
+        vnl = os.path.join(tmp, "corners.vnl")
+        with open(vnl, "w") as f:
+            f.write("# filename x y level\n")
+            for v in g["views"]:
+                for x, y in v[f"{side}_corners"]:
+                    f.write(f"{v[side]} {x:.6f} {y:.6f} 0\n")
+        cmd = ["mrcal-calibrate-cameras", "--corners-cache", vnl, "--lensmodel", "LENSMODEL_OPENCV5",
+               "--focal", "536", "--object-spacing", str(g["square_m"]),
+               "--object-width-n", str(g["pattern"][0]), "--object-height-n", str(g["pattern"][1]),
+               "--imagersize", "640", "480", "--skip-regularization", "--skip-outlier-rejection",
+               "--outdir", tmp, f"{side}*.jpg"]
+        out = subprocess.run(cmd, capture_output=True, text=True)
+        if out.returncode != 0:
+            sys.exit(f"mrcal-calibrate-cameras failed:\n{out.stderr}")
+        m = mrcal.cameramodel(os.path.join(tmp, "camera-0.cameramodel"))
+        return {"intrinsics": m.intrinsics()[1].tolist(),
+                "calobject_warp_m": [float(x) for x in m.optimization_inputs()["calobject_warp"]]}
+
+
 def main():
     with open(os.path.join(GOLDEN, "opencv_chessboard_9x6.json")) as f:
         g = json.load(f)
@@ -50,6 +72,8 @@ def main():
     # The tool also solves for the board's warp, which OpenCV and VisNav do not model: solve
     # again without it, so the problem is calibrateCamera's.
     oi = solved.optimization_inputs()
+    with_warp = {"intrinsics": solved.intrinsics()[1].tolist(),
+                 "calobject_warp_m": [float(x) for x in oi["calobject_warp"]]}
     oi["do_optimize_calobject_warp"] = False
     oi["calobject_warp"] = None
     stats = mrcal.optimize(**oi)
@@ -68,6 +92,10 @@ def main():
         "lensmodel": lensmodel,
         "intrinsics": intrinsics.tolist(),
         "rms_reproj_error_px": float(stats["rms_reproj_error__pixels"]),
+        # mrcal's default solve, which also fits the board's warp (a paraboloid, metres at the
+        # centre): the intrinsics the corners give once the board's flatness is not assumed.
+        "with_board_warp": with_warp,
+        "right_with_board_warp": solve_with_warp(g, "right"),
         "uncertainty_at_infinity": grid,
     }
     with open(os.path.join(GOLDEN, "mrcal_left_uncertainty.json"), "w") as f:

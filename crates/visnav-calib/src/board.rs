@@ -18,6 +18,7 @@
 use crate::CalibError;
 use crate::views::{BoardView, Observation};
 use nalgebra::{Point2, Point3};
+use visnav_detect::chessboard::{ChessboardConfig, ChessboardDetector, PatternSize};
 use visnav_detect::fiducial::{CharucoBoard, Detection, Detector, DetectorConfig, Dictionary};
 use visnav_image::ImageView;
 
@@ -223,6 +224,8 @@ pub struct FoundBoard {
 pub struct BoardFinder {
     spec: BoardSpec,
     charuco: Option<CharucoFinder>,
+    chessboard: Option<ChessboardDetector>,
+    corners: Vec<Point2<f64>>,
 }
 
 #[derive(Debug)]
@@ -233,8 +236,27 @@ struct CharucoFinder {
 }
 
 impl BoardFinder {
-    /// A finder for `spec`.
+    /// A finder for `spec`; chessboard corners refined by the detector's default (the
+    /// saddle-point refiner).
     pub fn new(spec: &BoardSpec) -> Result<Self, CalibError> {
+        Self::with_chessboard_config(spec, ChessboardConfig::default())
+    }
+
+    /// A finder for `spec` whose chessboard corners are found with `config` (for example
+    /// `Refiner::CornerSubPix` for OpenCV's refinement).
+    pub fn with_chessboard_config(
+        spec: &BoardSpec,
+        config: ChessboardConfig,
+    ) -> Result<Self, CalibError> {
+        let chessboard = match spec {
+            BoardSpec::Chessboard { .. } => Some(ChessboardDetector::new(config).map_err(
+                |_| CalibError::InvalidOption {
+                    field: "chessboard config",
+                    why: "rejected by the chessboard detector",
+                },
+            )?),
+            BoardSpec::Charuco { .. } => None,
+        };
         let charuco = match spec {
             BoardSpec::Chessboard { .. } => None,
             BoardSpec::Charuco {
@@ -278,6 +300,8 @@ impl BoardFinder {
         Ok(Self {
             spec: spec.clone(),
             charuco,
+            chessboard,
+            corners: Vec::new(),
         })
     }
 
@@ -297,10 +321,43 @@ impl BoardFinder {
         }
         match (&self.spec, &mut self.charuco) {
             (BoardSpec::Charuco { .. }, Some(finder)) => finder.find(image, &self.spec),
-            (BoardSpec::Chessboard { .. }, _) => Err(CalibError::InvalidOption {
-                field: "board",
-                why: "chessboard finding is not built yet",
-            }),
+            (BoardSpec::Chessboard { cols, rows, .. }, _) => {
+                let Some(detector) = &mut self.chessboard else {
+                    return Err(CalibError::InvalidOption {
+                        field: "board",
+                        why: "chessboard detector missing",
+                    });
+                };
+                let pattern = PatternSize {
+                    cols: *cols as u32,
+                    rows: *rows as u32,
+                };
+                let found = detector
+                    .find_into(image, pattern, &mut self.corners)
+                    .map_err(|_| CalibError::InvalidOption {
+                        field: "image",
+                        why: "the chessboard detector refused the image",
+                    })?;
+                if !found {
+                    return Ok(None);
+                }
+                let observations = self
+                    .corners
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(i, p)| {
+                        Some(Observation {
+                            id: i as u32,
+                            board: self.spec.corner(i as u32)?,
+                            pixel: *p,
+                        })
+                    })
+                    .collect();
+                Ok(Some(FoundBoard {
+                    view: BoardView { observations },
+                    layout: None,
+                }))
+            }
             (BoardSpec::Charuco { .. }, None) => Err(CalibError::InvalidOption {
                 field: "board",
                 why: "ChArUco finder missing",
