@@ -661,3 +661,67 @@ fn calibrate_stereo_from_charuco_renders_and_diff() {
         "median difference from the truth {median} px"
     );
 }
+
+/// `visnav calibrate stereo` on OpenCV's 13 real stereo pairs: the whole pipeline from JPEGs,
+/// the report's figures, and the coverage warnings the views deserve.
+#[test]
+fn calibrate_stereo_on_the_real_chessboard_pairs() {
+    let data = realdata().join("opencv_stereo_chessboard_9x6");
+    let pairs = [
+        "01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14",
+    ];
+    let dir = tmp("calib-real");
+    let out = dir.join("stereo.yml");
+    let left: Vec<String> = pairs
+        .iter()
+        .map(|p| {
+            data.join(format!("left{p}.jpg"))
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    let right: Vec<String> = pairs
+        .iter()
+        .map(|p| {
+            data.join(format!("right{p}.jpg"))
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    let mut args = vec![
+        "calibrate",
+        "stereo",
+        "--board",
+        "chessboard:9x6:0.025",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+        "--keep-outliers",
+        "--left",
+    ];
+    args.extend(left.iter().map(String::as_str));
+    args.push("--right");
+    args.extend(right.iter().map(String::as_str));
+    let res = visnav(&args);
+    let v = json(&res);
+    let rms = v["rms_px"].as_f64().unwrap();
+    let base = v["baseline_m"].as_f64().unwrap();
+    eprintln!(
+        "real pairs: stereo rms {rms:.4} px, baseline {base:.5} m, left rms {}",
+        v["left"]["rms_px"]
+    );
+    // Measured 0.1804 px (OpenCV's pipeline 0.4439) and 0.08316 m (OpenCV 0.08345).
+    assert!(rms < 0.19, "stereo rms {rms}");
+    assert!((base - 0.08345).abs() / 0.08345 < 0.004, "baseline {base}");
+    assert_eq!(v["pairs_used"].as_array().unwrap().len(), 13);
+    let s = visnav_io::read_stereo(&out).unwrap();
+    assert!((s.baseline_m() - base).abs() < 1e-12);
+    // The boards never reached the images' corners in these views: the report says so.
+    let warnings = v["left"]["warnings"].as_array().unwrap();
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.as_str().unwrap().contains("corner")),
+        "{warnings:?}"
+    );
+}
