@@ -139,15 +139,26 @@ def fisheye_synthetic():
 
 
 THIN_PRISM_OUT = os.path.join(ROOT, "crates", "visnav-calib", "tests", "golden", "thin_prism_synthetic.json")
+TILTED_OUT = os.path.join(ROOT, "crates", "visnav-calib", "tests", "golden", "tilted_synthetic.json")
 
 
 def thin_prism_synthetic():
     """A 800x600 camera with a 12-coefficient model (rational + thin prism) sees the 9x6 board
     from 20 poses; corners projected with cv2.projectPoints plus 0.1 px noise (seeded), then
-    calibrateCamera (CALIB_RATIONAL_MODEL | CALIB_THIN_PRISM_MODEL) from them."""
+    calibrateCamera (CALIB_RATIONAL_MODEL | CALIB_THIN_PRISM_MODEL) from them; the same with
+    the sensor tilted (14 coefficients, CALIB_TILTED_MODEL too)."""
+    prism = [-0.21, 0.08, 0.0011, -0.0006, -0.01, 0.02, -0.01, 0.004, 0.0031, -0.0012, -0.0024, 0.0009]
+    synthetic_standard(THIN_PRISM_OUT, prism, cv2.CALIB_RATIONAL_MODEL | cv2.CALIB_THIN_PRISM_MODEL,
+                       "CALIB_RATIONAL_MODEL|CALIB_THIN_PRISM_MODEL")
+    synthetic_standard(TILTED_OUT, prism + [0.035, -0.02],
+                       cv2.CALIB_RATIONAL_MODEL | cv2.CALIB_THIN_PRISM_MODEL | cv2.CALIB_TILTED_MODEL,
+                       "CALIB_RATIONAL_MODEL|CALIB_THIN_PRISM_MODEL|CALIB_TILTED_MODEL")
+
+
+def synthetic_standard(path, dist, flags, flag_names):
     rng = np.random.default_rng(20261221)
     K = np.array([[610.0, 0.0, 398.0], [0.0, 612.0, 301.0], [0.0, 0.0, 1.0]])
-    D = np.array([-0.21, 0.08, 0.0011, -0.0006, -0.01, 0.02, -0.01, 0.004, 0.0031, -0.0012, -0.0024, 0.0009])
+    D = np.array(dist)
     obj = board_points().astype(np.float64)
     centre = obj.mean(axis=0)
     views, obj_list, img_list = [], [], []
@@ -165,16 +176,15 @@ def thin_prism_synthetic():
         views.append({"pixels": px.tolist()})
         obj_list.append(obj.astype(np.float32))
         img_list.append(px.astype(np.float32).reshape(-1, 1, 2))
-    flags = cv2.CALIB_RATIONAL_MODEL | cv2.CALIB_THIN_PRISM_MODEL
     res = cv2.calibrateCameraExtended(obj_list, img_list, (800, 600), None, None, flags=flags)
     out = {"generator": "tools/golden/gen_calib.py", "opencv_version": cv2.__version__,
            "image_size": [800, 600], "noise_px": 0.1, "truth": {"K": K.reshape(-1).tolist(), "D": D.tolist()},
-           "views": views, "opencv": {"flags": "CALIB_RATIONAL_MODEL|CALIB_THIN_PRISM_MODEL", "rms_px": res[0],
+           "views": views, "opencv": {"flags": flag_names, "rms_px": res[0],
                                       "K": res[1].reshape(-1).tolist(), "D": res[2].reshape(-1).tolist()}}
-    with open(THIN_PRISM_OUT, "w") as f:
+    with open(path, "w") as f:
         json.dump(out, f, indent=1)
         f.write("\n")
-    print(f"thin prism: OpenCV rms {res[0]:.4f}, fx {res[1][0, 0]:.3f} (truth 610)")
+    print(f"{os.path.basename(path)}: OpenCV rms {res[0]:.4f}, fx {res[1][0, 0]:.3f} (truth 610)")
 
 
 def main():

@@ -4,8 +4,9 @@ covers, produced by OpenCV:
 
 - crates/visnav-geom/tests/golden/fisheye.json: cv2.fisheye.projectPoints with its Jacobian,
   and cv2.fisheye.undistortPoints solved to convergence;
-- crates/visnav-geom/tests/golden/thin_prism.json: cv2.projectPoints with a 12-coefficient
-  (rational + thin prism) model and its Jacobian, and cv2.undistortPoints to convergence.
+- crates/visnav-geom/tests/golden/thin_prism.json and tilted.json: cv2.projectPoints with a
+  12-coefficient (rational + thin prism) and a 14-coefficient (tilted sensor) model and its
+  Jacobian, and cv2.undistortPoints to convergence.
 
 Run from the repository root:
 
@@ -71,8 +72,17 @@ def main():
 
 
 def thin_prism(rng):
+    standard_model(rng, "thin_prism.json",
+                   [-0.21, 0.08, 0.0011, -0.0006, -0.01, 0.02, -0.01, 0.004, 0.0031, -0.0012, -0.0024, 0.0009])
+    # The same with a sensor tilted by 2 and -1.1 degrees (CALIB_TILTED_MODEL, 14 coefficients).
+    standard_model(rng, "tilted.json",
+                   [-0.21, 0.08, 0.0011, -0.0006, -0.01, 0.02, -0.01, 0.004, 0.0031, -0.0012, -0.0024, 0.0009,
+                    0.035, -0.02])
+
+
+def standard_model(rng, name, dist):
     K = np.array([[610.0, 0.0, 398.0], [0.0, 612.0, 301.0], [0.0, 0.0, 1.0]])
-    D = np.array([-0.21, 0.08, 0.0011, -0.0006, -0.01, 0.02, -0.01, 0.004, 0.0031, -0.0012, -0.0024, 0.0009])
+    D = np.array(dist)
     n = 150
     u = rng.uniform(0, 799, n)
     v = rng.uniform(0, 599, n)
@@ -93,7 +103,7 @@ def thin_prism(rng):
                "points_camera": pc.tolist(), "pixels": px.tolist(),
                # Columns rvec (3), tvec (3), f (2), c (2), then the 12 coefficients.
                "jacobian": jac.tolist(), "undistorted": back.tolist()}
-    out = os.path.join(GOLDEN, "thin_prism.json")
+    out = os.path.join(GOLDEN, name)
     with open(out, "w") as f:
         json.dump(payload, f, separators=(",", ":"))
     print(f"wrote {os.path.normpath(out)} ({os.path.getsize(out)} bytes)")

@@ -29,10 +29,10 @@ pub(crate) const K3: usize = 9;
 pub(crate) const K4: usize = 10;
 pub(crate) const S1: usize = 13;
 
-/// Names of the 17 parameters, for reports.
+/// Names of the 19 parameters, for reports.
 pub const PARAMETER_NAMES: [&str; NP] = [
     "fx", "fy", "cx", "cy", "skew", "k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6", "s1", "s2",
-    "s3", "s4",
+    "s3", "s4", "tau_x", "tau_y",
 ];
 
 /// The distortion terms estimated, as OpenCV's coefficient counts.
@@ -48,6 +48,9 @@ pub enum DistortionModel {
     /// `k1 .. k6 s1 s2 s3 s4`: `CALIB_RATIONAL_MODEL | CALIB_THIN_PRISM_MODEL`, 12
     /// coefficients.
     ThinPrism,
+    /// The 12 and the sensor's tilt `tau_x tau_y`: `CALIB_RATIONAL_MODEL |
+    /// CALIB_THIN_PRISM_MODEL | CALIB_TILTED_MODEL`, 14 coefficients.
+    Tilted,
     /// The fisheye model of `cv2.fisheye` ([`visnav_geom::FisheyeModel`]), `k1..k4` in the
     /// angle. Its coefficients sit in the parameter vector's slots 5..8.
     Fisheye,
@@ -84,16 +87,16 @@ impl Default for CameraOptions {
     }
 }
 
-/// The 17 parameters of a camera as one array.
+/// The 19 parameters of a camera as one array.
 pub(crate) fn to_array(camera: &CameraModel) -> [f64; NP] {
     let (k, d) = (&camera.intrinsics, &camera.distortion);
     [
         k.fx, k.fy, k.cx, k.cy, k.skew, d.k1, d.k2, d.p1, d.p2, d.k3, d.k4, d.k5, d.k6, d.s1, d.s2,
-        d.s3, d.s4,
+        d.s3, d.s4, d.tau_x, d.tau_y,
     ]
 }
 
-/// A camera of the given size from the 17 parameters (not validated: the solver's trial
+/// A camera of the given size from the 19 parameters (not validated: the solver's trial
 /// points may be anything finite, and projection checks what it needs).
 pub(crate) fn from_array(width: u32, height: u32, p: &[f64; NP]) -> CameraModel {
     CameraModel {
@@ -119,6 +122,8 @@ pub(crate) fn from_array(width: u32, height: u32, p: &[f64; NP]) -> CameraModel 
             s2: p[14],
             s3: p[15],
             s4: p[16],
+            tau_x: p[17],
+            tau_y: p[18],
         },
     }
 }
@@ -173,7 +178,7 @@ impl Lens {
                 let d = &f.distortion;
                 [
                     k.fx, k.fy, k.cx, k.cy, k.skew, d.k1, d.k2, d.k3, d.k4, 0.0, 0.0, 0.0, 0.0,
-                    0.0, 0.0, 0.0, 0.0,
+                    0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
                 ]
             }
         }
@@ -260,7 +265,8 @@ impl Lens {
 pub fn parameter_names(model: DistortionModel) -> &'static [&'static str] {
     match model {
         DistortionModel::Fisheye => &["fx", "fy", "cx", "cy", "skew", "k1", "k2", "k3", "k4"],
-        DistortionModel::ThinPrism => &PARAMETER_NAMES,
+        DistortionModel::Tilted => &PARAMETER_NAMES,
+        DistortionModel::ThinPrism => &PARAMETER_NAMES[..17],
         DistortionModel::Rational => &PARAMETER_NAMES[..13],
         DistortionModel::Standard | DistortionModel::None => &PARAMETER_NAMES[..10],
     }
@@ -303,7 +309,9 @@ impl Layout {
         let radial_terms: &[usize] = match options.distortion {
             DistortionModel::None => &[],
             DistortionModel::Standard => &[0, 1, 2],
-            DistortionModel::Rational | DistortionModel::ThinPrism => &[0, 1, 2, 3, 4, 5],
+            DistortionModel::Rational | DistortionModel::ThinPrism | DistortionModel::Tilted => {
+                &[0, 1, 2, 3, 4, 5]
+            }
             // k1..k4 in slots 5..8 (fix_radial[0..4] fixes them).
             DistortionModel::Fisheye => &[0, 1, 2, 3],
         };
@@ -320,13 +328,22 @@ impl Layout {
             .collect();
         if matches!(
             options.distortion,
-            DistortionModel::Standard | DistortionModel::Rational | DistortionModel::ThinPrism
+            DistortionModel::Standard
+                | DistortionModel::Rational
+                | DistortionModel::ThinPrism
+                | DistortionModel::Tilted
         ) && !options.zero_tangent
         {
             distortion.extend([P1, P2]);
         }
-        if options.distortion == DistortionModel::ThinPrism {
+        if matches!(
+            options.distortion,
+            DistortionModel::ThinPrism | DistortionModel::Tilted
+        ) {
             distortion.extend([S1, S1 + 1, S1 + 2, S1 + 3]);
+        }
+        if options.distortion == DistortionModel::Tilted {
+            distortion.extend([S1 + 4, S1 + 5]);
         }
         distortion.sort_unstable();
         free.extend(distortion);
@@ -402,10 +419,8 @@ mod tests {
 
     #[test]
     fn opencv_default_frees_nine_parameters() {
-        let init = [
-            500.0, 500.0, 320.0, 240.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-            0.0,
-        ];
+        let mut init = [0.0; NP];
+        init[..4].copy_from_slice(&[500.0, 500.0, 320.0, 240.0]);
         let l = Layout::new(&CameraOptions::default(), &init).unwrap();
         assert_eq!(l.free(), &[FX, FY, CX, CY, K1, K1 + 1, P1, P2, K3]);
         let o = CameraOptions {

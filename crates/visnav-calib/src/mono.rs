@@ -386,7 +386,7 @@ pub fn calibrate_mono(
     let refs: Vec<&BoardView> = views.iter().collect();
     let (base, poses) = if matches!(
         options.camera.distortion,
-        DistortionModel::Rational | DistortionModel::ThinPrism
+        DistortionModel::Rational | DistortionModel::ThinPrism | DistortionModel::Tilted
     ) && options.initial.is_none()
     {
         // Continuation: the 8- and 12-coefficient models have long, curved valleys (numerator
@@ -394,10 +394,10 @@ pub fn calibrate_mono(
         // (5 -> 8 -> 12 coefficients) the solver reaches a lower minimum than from zero.
         let simpler = MonoOptions {
             camera: CameraOptions {
-                distortion: if options.camera.distortion == DistortionModel::ThinPrism {
-                    DistortionModel::Rational
-                } else {
-                    DistortionModel::Standard
+                distortion: match options.camera.distortion {
+                    DistortionModel::Tilted => DistortionModel::ThinPrism,
+                    DistortionModel::ThinPrism => DistortionModel::Rational,
+                    _ => DistortionModel::Standard,
                 },
                 ..options.camera
             },

@@ -1,4 +1,4 @@
-//! The fisheye and the 12-coefficient (thin prism) models calibrated from synthetic corners of
+//! The fisheye, 12-coefficient (thin prism) and 14-coefficient (tilted sensor) models calibrated from synthetic corners of
 //! known cameras (tools/golden/gen_calib.py: OpenCV's projection plus Gaussian noise), against
 //! the truth (3 sigma) and against OpenCV's calibration on the same corners.
 #![allow(clippy::unwrap_used, clippy::expect_used, reason = "test")]
@@ -44,48 +44,52 @@ fn golden(name: &str) -> (Value, Vec<BoardView>) {
 }
 
 #[test]
-fn thin_prism_calibration_recovers_the_camera() {
-    let (g, views) = golden("thin_prism_synthetic.json");
-    let opts = MonoOptions {
-        camera: CameraOptions {
-            distortion: DistortionModel::ThinPrism,
-            ..CameraOptions::default()
-        },
-        outliers: OutlierPolicy::KEEP_ALL,
-        ..MonoOptions::default()
-    };
-    let cal = calibrate_mono(&views, (800, 600), &opts).unwrap();
-    let cam = *cal.camera.standard().unwrap();
-    let cv_rms = g["opencv"]["rms_px"].as_f64().unwrap();
-    let (kt, dt) = (f(&g["truth"]["K"]), f(&g["truth"]["D"]));
-    let d = cam.distortion.to_opencv();
-    assert_eq!(d.len(), 12);
-    eprintln!(
-        "thin prism: rms {:.6} (OpenCV {cv_rms:.6}), {} iterations",
-        cal.rms_px, cal.iterations
-    );
-    let est = [
-        cam.intrinsics.fx,
-        cam.intrinsics.fy,
-        cam.intrinsics.cx,
-        cam.intrinsics.cy,
-    ];
-    let truth = [kt[0], kt[4], kt[2], kt[5]];
-    let mut worst: f64 = 0.0;
-    for (i, (e, t)) in est.iter().zip(truth).enumerate() {
-        worst = worst.max((e - t).abs() / cal.std_dev[i]);
+fn thin_prism_and_tilted_calibrations_recover_the_camera() {
+    for (file, model, n) in [
+        ("thin_prism_synthetic.json", DistortionModel::ThinPrism, 12),
+        ("tilted_synthetic.json", DistortionModel::Tilted, 14),
+    ] {
+        let (g, views) = golden(file);
+        let opts = MonoOptions {
+            camera: CameraOptions {
+                distortion: model,
+                ..CameraOptions::default()
+            },
+            outliers: OutlierPolicy::KEEP_ALL,
+            ..MonoOptions::default()
+        };
+        let cal = calibrate_mono(&views, (800, 600), &opts).unwrap();
+        let cam = *cal.camera.standard().unwrap();
+        let cv_rms = g["opencv"]["rms_px"].as_f64().unwrap();
+        let (kt, dt) = (f(&g["truth"]["K"]), f(&g["truth"]["D"]));
+        let d = cam.distortion.to_opencv();
+        assert_eq!(d.len(), n, "{file}");
+        let est = [
+            cam.intrinsics.fx,
+            cam.intrinsics.fy,
+            cam.intrinsics.cx,
+            cam.intrinsics.cy,
+        ];
+        let truth = [kt[0], kt[4], kt[2], kt[5]];
+        let mut worst: f64 = 0.0;
+        for (i, (e, t)) in est.iter().zip(truth).enumerate() {
+            worst = worst.max((e - t).abs() / cal.std_dev[i]);
+        }
+        // The coefficients sit in the parameter vector's slots 5.. in OpenCV's order.
+        for (j, (e, t)) in d.iter().zip(&dt).enumerate() {
+            worst = worst.max((e - t).abs() / cal.std_dev[5 + j]);
+        }
+        eprintln!(
+            "{file}: rms {:.6} (OpenCV {cv_rms:.6}), {} iterations, worst {worst:.2} sigma from the truth",
+            cal.rms_px, cal.iterations
+        );
+        assert!(worst < 3.0, "{file}: {worst} sigma");
+        assert!(
+            cal.rms_px <= cv_rms + 1e-6,
+            "{file}: rms {} vs OpenCV {cv_rms}",
+            cal.rms_px
+        );
     }
-    // The 12 coefficients sit in the parameter vector's slots 5..16.
-    for (j, (e, t)) in d.iter().zip(&dt).enumerate() {
-        worst = worst.max((e - t).abs() / cal.std_dev[5 + j]);
-    }
-    eprintln!("worst {worst:.2} sigma from the truth");
-    assert!(worst < 3.0, "{worst} sigma");
-    assert!(
-        cal.rms_px <= cv_rms + 1e-6,
-        "rms {} vs OpenCV {cv_rms}",
-        cal.rms_px
-    );
 }
 
 #[test]

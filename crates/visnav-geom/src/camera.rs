@@ -7,7 +7,8 @@
 //! radial = (1 + k1 r2 + k2 r4 + k3 r6) / (1 + k4 r2 + k5 r4 + k6 r6)
 //! x'' = x radial + 2 p1 x y + p2 (r2 + 2 x^2) + s1 r2 + s2 r4
 //! y'' = y radial + p1 (r2 + 2 y^2) + 2 p2 x y + s3 r2 + s4 r4
-//! u = fx x'' + skew y'' + cx,   v = fy y'' + cy
+//! [x''' y''' 1] ~ T(tau_x, tau_y) [x'' y'' 1]     (tilted sensor, identity when tau = 0)
+//! u = fx x''' + skew y''' + cx,   v = fy y''' + cy
 //! ```
 //!
 //! Pixel coordinates follow OpenCV: the centre of the top-left pixel is (0, 0).
@@ -30,10 +31,13 @@ pub struct Intrinsics {
     pub skew: f64,
 }
 
-/// Lens distortion in OpenCV's coefficient order `k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4`.
+/// Lens distortion in OpenCV's coefficient order `k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 tau_x
+/// tau_y`.
 ///
 /// All zero means no distortion. `k4..k6` are the rational model's denominator terms,
-/// `s1..s4` the thin-prism terms (`CALIB_THIN_PRISM_MODEL`).
+/// `s1..s4` the thin-prism terms (`CALIB_THIN_PRISM_MODEL`), `tau_x, tau_y` the tilt of the
+/// sensor (`CALIB_TILTED_MODEL`, radians; Scheimpflug cameras), applied as OpenCV's
+/// `computeTiltProjectionMatrix` does (see [`crate::project`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Distortion {
     /// Radial, r^2.
@@ -64,6 +68,12 @@ pub struct Distortion {
     /// Thin prism, y, r^4.
     #[serde(default)]
     pub s4: f64,
+    /// Sensor tilt about x, radians.
+    #[serde(default)]
+    pub tau_x: f64,
+    /// Sensor tilt about y, radians.
+    #[serde(default)]
+    pub tau_y: f64,
 }
 
 /// A calibrated camera: image size, intrinsics and distortion.
@@ -115,8 +125,6 @@ impl Intrinsics {
 impl Distortion {
     /// Distortion from an OpenCV coefficient vector of length 0, 4, 5, 8, 12 or 14.
     ///
-    /// The tilted-sensor terms (`tau_x, tau_y`, length 14) are not modelled: they are accepted
-    /// only when zero, and rejected otherwise.
     pub fn from_opencv(coeffs: &[f64]) -> Result<Self, GeomError> {
         if !matches!(coeffs.len(), 0 | 4 | 5 | 8 | 12 | 14) {
             return Err(GeomError::DistortionLength { len: coeffs.len() });
@@ -124,11 +132,6 @@ impl Distortion {
         if coeffs.iter().any(|v| !v.is_finite()) {
             return Err(GeomError::NonFinite {
                 what: "distortion coefficient",
-            });
-        }
-        if coeffs.iter().skip(12).any(|&v| v != 0.0) {
-            return Err(GeomError::UnsupportedDistortion {
-                why: "tilted-sensor (tau_x, tau_y) terms must be zero",
             });
         }
         let at = |i: usize| coeffs.get(i).copied().unwrap_or(0.0);
@@ -145,20 +148,30 @@ impl Distortion {
             s2: at(9),
             s3: at(10),
             s4: at(11),
+            tau_x: at(12),
+            tau_y: at(13),
         })
     }
 
     /// OpenCV coefficient vector: 5 entries, 8 when any rational term is non-zero, 12 when
-    /// any thin-prism term is.
+    /// any thin-prism term is, 14 when the sensor is tilted.
     pub fn to_opencv(&self) -> Vec<f64> {
         let mut v = vec![self.k1, self.k2, self.p1, self.p2, self.k3];
-        if self.is_rational() || self.is_thin_prism() {
+        if self.is_rational() || self.is_thin_prism() || self.is_tilted() {
             v.extend([self.k4, self.k5, self.k6]);
         }
-        if self.is_thin_prism() {
+        if self.is_thin_prism() || self.is_tilted() {
             v.extend([self.s1, self.s2, self.s3, self.s4]);
         }
+        if self.is_tilted() {
+            v.extend([self.tau_x, self.tau_y]);
+        }
         v
+    }
+
+    /// True when the sensor is tilted (`tau_x` or `tau_y` non-zero).
+    pub fn is_tilted(&self) -> bool {
+        self.tau_x != 0.0 || self.tau_y != 0.0
     }
 
     /// True when any thin-prism term `s1..s4` is non-zero.

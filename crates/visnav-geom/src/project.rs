@@ -11,12 +11,12 @@ use crate::so3::matrix_from_rvec;
 use crate::{CameraModel, Distortion, GeomError, Intrinsics};
 use nalgebra::{Matrix2, Matrix2x3, Point2, Point3, SMatrix, Vector3};
 
-/// Number of camera parameters of the standard model: `fx, fy, cx, cy, skew` and the 12
+/// Number of camera parameters of the standard model: `fx, fy, cx, cy, skew` and the 14
 /// distortion coefficients.
-pub const CAMERA_PARAMETERS: usize = 17;
+pub const CAMERA_PARAMETERS: usize = 19;
 
-/// Jacobian of a pixel with respect to the 17 camera parameters, in the order
-/// `fx, fy, cx, cy, skew, k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4`.
+/// Jacobian of a pixel with respect to the 19 camera parameters, in the order
+/// `fx, fy, cx, cy, skew, k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4, tau_x, tau_y`.
 pub type IntrinsicsJacobian = SMatrix<f64, 2, CAMERA_PARAMETERS>;
 
 /// A projected pixel with its derivatives.
@@ -46,6 +46,106 @@ pub(crate) struct Distorted {
     pub yd: f64,
     /// `d(xd, yd) / d(x, y)`.
     pub jac: Matrix2<f64>,
+    /// `d(xd, yd) / d(x'', y'')`: the tilt's share (identity without tilt), through which the
+    /// lens coefficients act.
+    pub tilt: Matrix2<f64>,
+    /// `d(xd, yd) / d(tau_x, tau_y)`.
+    pub d_tau: Matrix2<f64>,
+}
+
+/// OpenCV's tilt projection `T = P_z(R) R`, `R = R_y(tau_y) R_x(tau_x)`, with `dT/dtau_x` and
+/// `dT/dtau_y` (`computeTiltProjectionMatrix` in OpenCV's `distortion_model.hpp`): the image of
+/// a sensor tilted by `tau` about x then y, projected back along the optical axis.
+fn tilt_matrix(tau_x: f64, tau_y: f64) -> [nalgebra::Matrix3<f64>; 3] {
+    use nalgebra::Matrix3;
+    let (sx, cx) = tau_x.sin_cos();
+    let (sy, cy) = tau_y.sin_cos();
+    let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cx, sx, 0.0, -sx, cx);
+    let ry = Matrix3::new(cy, 0.0, -sy, 0.0, 1.0, 0.0, sy, 0.0, cy);
+    let drx = Matrix3::new(0.0, 0.0, 0.0, 0.0, -sx, cx, 0.0, -cx, -sx);
+    let dry = Matrix3::new(-sy, 0.0, -cy, 0.0, 0.0, 0.0, cy, 0.0, -sy);
+    let r = ry * rx;
+    let projz = |m: &Matrix3<f64>, c: f64| {
+        Matrix3::new(
+            m[(2, 2)],
+            0.0,
+            -m[(0, 2)],
+            0.0,
+            m[(2, 2)],
+            -m[(1, 2)],
+            0.0,
+            0.0,
+            c,
+        )
+    };
+    let dr_x = ry * drx;
+    let dr_y = dry * rx;
+    let t = projz(&r, 1.0) * r;
+    let dt_x = projz(&dr_x, 0.0) * r + projz(&r, 1.0) * dr_x;
+    let dt_y = projz(&dr_y, 0.0) * r + projz(&r, 1.0) * dr_y;
+    [t, dt_x, dt_y]
+}
+
+impl Distorted {
+    /// This lens-distorted point carried through `d`'s tilt.
+    #[inline]
+    fn tilted(self, d: &Distortion) -> Self {
+        if !d.is_tilted() {
+            // T = I at tau = 0, and dT/dtau_x [x y 1]' = (0, 0, -y), dT/dtau_y [x y 1]' =
+            // (0, 0, x): what a calibration starting from an untilted sensor needs.
+            let (x, y) = (self.xd, self.yd);
+            return Self {
+                d_tau: Matrix2::new(x * y, -x * x, y * y, -x * y),
+                ..self
+            };
+        }
+        let (xd, yd, tilt, d_tau) = d.apply_tilt(self.xd, self.yd);
+        Self {
+            xd,
+            yd,
+            jac: tilt * self.jac,
+            tilt,
+            d_tau,
+        }
+    }
+}
+
+impl Distortion {
+    /// `[x''' y'''] = T (x'', y'')` with `d/d(x'', y'')` and `d/d(tau_x, tau_y)`.
+    #[inline]
+    fn apply_tilt(&self, x: f64, y: f64) -> (f64, f64, Matrix2<f64>, Matrix2<f64>) {
+        if !self.is_tilted() {
+            return (x, y, Matrix2::identity(), Matrix2::zeros());
+        }
+        let [t, dtx, dty] = tilt_matrix(self.tau_x, self.tau_y);
+        let v = nalgebra::Vector3::new(x, y, 1.0);
+        let h = t * v;
+        let iw = 1.0 / h.z;
+        let (xo, yo) = (h.x * iw, h.y * iw);
+        // d(h.x / h.z) = (dh.x - xo dh.z) / h.z
+        let quot = |dh: nalgebra::Vector3<f64>| ((dh.x - xo * dh.z) * iw, (dh.y - yo * dh.z) * iw);
+        let (a, b) = (
+            quot(t.column(0).into_owned()),
+            quot(t.column(1).into_owned()),
+        );
+        let (tx, ty) = (quot(dtx * v), quot(dty * v));
+        (
+            xo,
+            yo,
+            Matrix2::new(a.0, b.0, a.1, b.1),
+            Matrix2::new(tx.0, ty.0, tx.1, ty.1),
+        )
+    }
+
+    /// The inverse of the tilt: `(x'', y'')` of a tilted point (identity without tilt).
+    pub(crate) fn remove_tilt(&self, xo: f64, yo: f64) -> Option<(f64, f64)> {
+        if !self.is_tilted() {
+            return Some((xo, yo));
+        }
+        let [t, _, _] = tilt_matrix(self.tau_x, self.tau_y);
+        let h = t.try_inverse()? * nalgebra::Vector3::new(xo, yo, 1.0);
+        (h.z.abs() > 1e-300).then(|| (h.x / h.z, h.y / h.z))
+    }
 }
 
 impl Distortion {
@@ -58,10 +158,12 @@ impl Distortion {
         let radial = num / den;
         let a1 = 2.0 * x * y;
         let r4 = r2 * r2;
-        (
-            x * radial + self.p1 * a1 + self.p2 * (r2 + 2.0 * x * x) + self.s1 * r2 + self.s2 * r4,
-            y * radial + self.p1 * (r2 + 2.0 * y * y) + self.p2 * a1 + self.s3 * r2 + self.s4 * r4,
-        )
+        let xd =
+            x * radial + self.p1 * a1 + self.p2 * (r2 + 2.0 * x * x) + self.s1 * r2 + self.s2 * r4;
+        let yd =
+            y * radial + self.p1 * (r2 + 2.0 * y * y) + self.p2 * a1 + self.s3 * r2 + self.s4 * r4;
+        let (xo, yo, _, _) = self.apply_tilt(xd, yd);
+        (xo, yo)
     }
 
     /// Distortion with its 2x2 Jacobian `d(xd, yd)/d(x, y)`.
@@ -94,7 +196,10 @@ impl Distortion {
             xd,
             yd,
             jac: Matrix2::new(dxdx, dxdy, dydx, dydy),
+            tilt: Matrix2::identity(),
+            d_tau: Matrix2::zeros(),
         }
+        .tilted(self)
     }
 }
 
@@ -103,7 +208,8 @@ impl Distortion {
     pub fn validate(&self) -> Result<(), GeomError> {
         let d = self;
         if ![
-            d.k1, d.k2, d.p1, d.p2, d.k3, d.k4, d.k5, d.k6, d.s1, d.s2, d.s3, d.s4,
+            d.k1, d.k2, d.p1, d.p2, d.k3, d.k4, d.k5, d.k6, d.s1, d.s2, d.s3, d.s4, d.tau_x,
+            d.tau_y,
         ]
         .iter()
         .all(|v| v.is_finite())
@@ -311,9 +417,20 @@ impl CameraModel {
         j[(0, 2)] = 1.0;
         j[(1, 3)] = 1.0;
         j[(0, 4)] = yd;
+        // The lens terms act on (x'', y''), then through the tilt.
+        let t = &dist.tilt;
         for i in 0..12 {
-            j[(0, 5 + i)] = k.fx * dxd[i] + k.skew * dyd[i];
-            j[(1, 5 + i)] = k.fy * dyd[i];
+            let (ex, ey) = (
+                t[(0, 0)] * dxd[i] + t[(0, 1)] * dyd[i],
+                t[(1, 0)] * dxd[i] + t[(1, 1)] * dyd[i],
+            );
+            j[(0, 5 + i)] = k.fx * ex + k.skew * ey;
+            j[(1, 5 + i)] = k.fy * ey;
+        }
+        for c in 0..2 {
+            let (ex, ey) = (dist.d_tau[(0, c)], dist.d_tau[(1, c)]);
+            j[(0, 17 + c)] = k.fx * ex + k.skew * ey;
+            j[(1, 17 + c)] = k.fy * ey;
         }
         Ok(Projection {
             pixel,

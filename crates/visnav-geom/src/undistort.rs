@@ -93,7 +93,8 @@ impl Distortion {
 impl Distortion {
     /// One step `x <- (x_d - delta(x_d)) / radial(x_d)` from the distorted point.
     #[inline]
-    fn fixed_point_step(&self, xd: f64, yd: f64) -> Option<(f64, f64)> {
+    fn fixed_point_step(&self, xo: f64, yo: f64) -> Option<(f64, f64)> {
+        let (xd, yd) = self.remove_tilt(xo, yo)?;
         let r2 = xd * xd + yd * yd;
         let num = 1.0 + r2 * (self.k1 + r2 * (self.k2 + r2 * self.k3));
         let den = 1.0 + r2 * (self.k4 + r2 * (self.k5 + r2 * self.k6));

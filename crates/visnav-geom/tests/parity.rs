@@ -419,10 +419,16 @@ fn fisheye_matches_opencv() {
 /// and coefficient columns, and `cv2.undistortPoints` solved to convergence.
 #[test]
 fn thin_prism_matches_opencv() {
-    let g = load("thin_prism.json");
+    for (file, n) in [("thin_prism.json", 12), ("tilted.json", 14)] {
+        lens_model_matches_opencv(file, n);
+    }
+}
+
+fn lens_model_matches_opencv(file: &str, coefficients: usize) {
+    let g = load(file);
     let cam = camera_json(&g["camera"]);
     assert!(cam.distortion.is_thin_prism());
-    assert_eq!(cam.distortion.to_opencv().len(), 12);
+    assert_eq!(cam.distortion.to_opencv().len(), coefficients);
     let pw: Vec<Point3<f64>> = g["points_world"]
         .as_array()
         .unwrap()
@@ -445,10 +451,10 @@ fn thin_prism_matches_opencv() {
         let j = cam.project_with_jacobians(q).unwrap().d_pixel_d_intrinsics;
         for r in 0..2 {
             let row = f64s(&jac[2 * i + r]);
-            // OpenCV: rvec tvec fx fy cx cy k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4.
+            // OpenCV: rvec tvec fx fy cx cy k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 (tau_x tau_y).
             let mine: Vec<f64> = [0, 1, 2, 3]
                 .iter()
-                .chain(&[5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16])
+                .chain(&[5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18][..coefficients])
                 .map(|&c| j[(r, c)])
                 .collect();
             for (x, y) in mine.iter().zip(&row[6..]) {

@@ -73,6 +73,16 @@ fn cameras() -> Vec<CameraModel> {
             [520.0, 518.0, 401.5, 298.25],
             &[1.8, 0.9, 0.0012, -0.0009, 0.05, 2.1, 1.4, 0.25],
         ),
+        // A tilted-sensor (14-coefficient) model.
+        cam(
+            800,
+            600,
+            [610.0, 612.0, 398.0, 301.0],
+            &[
+                -0.21, 0.08, 0.0011, -0.0006, -0.01, 0.02, -0.01, 0.004, 0.0031, -0.0012, -0.0024,
+                0.0009, 0.035, -0.02,
+            ],
+        ),
         // A thin-prism (12-coefficient) model.
         cam(
             800,
@@ -170,14 +180,15 @@ proptest! {
                 prop_assert!((an - d[r]).abs() <= 1e-5 * an.abs().max(1.0), "point {} {}: {} vs {}", r, k, an, d[r]);
             }
         }
-        for k in 0..17 {
+        for k in 0..19 {
             fn param(c: &mut CameraModel, k: usize) -> &mut f64 {
                 let (i, d) = (&mut c.intrinsics, &mut c.distortion);
                 match k {
                     0 => &mut i.fx, 1 => &mut i.fy, 2 => &mut i.cx, 3 => &mut i.cy, 4 => &mut i.skew,
                     5 => &mut d.k1, 6 => &mut d.k2, 7 => &mut d.p1, 8 => &mut d.p2, 9 => &mut d.k3,
                     10 => &mut d.k4, 11 => &mut d.k5, 12 => &mut d.k6, 13 => &mut d.s1,
-                    14 => &mut d.s2, 15 => &mut d.s3, _ => &mut d.s4,
+                    14 => &mut d.s2, 15 => &mut d.s3, 16 => &mut d.s4, 17 => &mut d.tau_x,
+                    _ => &mut d.tau_y,
                 }
             }
             let get = |c: &mut CameraModel| -> f64 { *param(c, k) };

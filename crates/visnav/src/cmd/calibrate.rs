@@ -81,6 +81,10 @@ pub struct Common {
     /// (CALIB_RATIONAL_MODEL | CALIB_THIN_PRISM_MODEL).
     #[arg(long, conflicts_with_all = ["rational", "fisheye"])]
     thin_prism: bool,
+    /// 14 coefficients: the thin-prism model and a tilted sensor tau_x, tau_y
+    /// (CALIB_TILTED_MODEL too; Scheimpflug cameras).
+    #[arg(long, conflicts_with_all = ["rational", "fisheye", "thin_prism"])]
+    tilted: bool,
     /// The fisheye model of cv2.fisheye (Kannala-Brandt, k1..k4 in the angle) for wide
     /// lenses; the file then says `distortion_model: fisheye`.
     #[arg(long, conflicts_with = "rational")]
@@ -110,6 +114,8 @@ impl Common {
         CameraOptions {
             distortion: if self.fisheye {
                 DistortionModel::Fisheye
+            } else if self.tilted {
+                DistortionModel::Tilted
             } else if self.thin_prism {
                 DistortionModel::ThinPrism
             } else if self.rational {
