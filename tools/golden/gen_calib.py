@@ -187,8 +187,56 @@ def synthetic_standard(path, dist, flags, flag_names):
     print(f"{os.path.basename(path)}: OpenCV rms {res[0]:.4f}, fx {res[1][0, 0]:.3f} (truth 610)")
 
 
+FISHEYE_STEREO_OUT = os.path.join(ROOT, "crates", "visnav-calib", "tests", "golden", "fisheye_stereo_synthetic.json")
+
+
+def fisheye_stereo_synthetic():
+    """Two fisheye cameras 12 cm apart (the right one turned 3 degrees about y) see the 9x6
+    board from 16 poses; corners by cv2.fisheye.projectPoints plus 0.15 px noise, with the
+    truth (cv2.fisheye.stereoCalibrate is not run: OpenCV 5.1's fisheye.calibrate asserts on
+    these views)."""
+    rng = np.random.default_rng(20261222)
+    K = np.array([[370.0, 0.0, 644.5], [0.0, 371.2, 477.0], [0.0, 0.0, 1.0]])
+    D = np.array([-0.0213, 0.0041, -0.00112, 0.00021])
+    R_rl, _ = cv2.Rodrigues(np.array([0.0, 0.0524, 0.0]))
+    T_rl = np.array([-0.12, 0.0, 0.0])
+    obj = board_points().astype(np.float64)
+    centre = obj.mean(axis=0)
+    views = []
+    while len(views) < 16:
+        rvec = rng.normal(0, 0.5, 3)
+        R, _ = cv2.Rodrigues(rvec)
+        th, ph = np.radians(rng.uniform(0, 50)), rng.uniform(-np.pi, np.pi)
+        d = rng.uniform(0.25, 0.5)
+        c = d * np.array([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)])
+        tvec = c - R @ centre
+        if (R @ np.array([0, 0, 1.0]))[2] > -0.2:
+            continue
+        Rr = R_rl @ R
+        tr = R_rl @ tvec + T_rl
+        if np.any(((R @ obj.T).T + tvec)[:, 2] <= 0.05) or np.any(((Rr @ obj.T).T + tr)[:, 2] <= 0.05):
+            continue
+        rr, _ = cv2.Rodrigues(Rr)
+        pl, _ = cv2.fisheye.projectPoints(obj.reshape(-1, 1, 3), rvec, tvec, K, D)
+        pr, _ = cv2.fisheye.projectPoints(obj.reshape(-1, 1, 3), rr, tr, K, D)
+        pl = pl.reshape(-1, 2) + rng.normal(0, 0.15, (len(obj), 2))
+        pr = pr.reshape(-1, 2) + rng.normal(0, 0.15, (len(obj), 2))
+        if any(np.any(p < 0) or np.any(p[:, 0] > 1279) or np.any(p[:, 1] > 959) for p in (pl, pr)):
+            continue
+        views.append({"left": pl.tolist(), "right": pr.tolist()})
+    out = {"generator": "tools/golden/gen_calib.py", "opencv_version": cv2.__version__,
+           "image_size": [1280, 960], "noise_px": 0.15,
+           "truth": {"K": K.reshape(-1).tolist(), "D": D.tolist(), "R": R_rl.reshape(-1).tolist(), "T": T_rl.tolist()},
+           "views": views}
+    with open(FISHEYE_STEREO_OUT, "w") as f:
+        json.dump(out, f, indent=1)
+        f.write("\n")
+    print(f"fisheye stereo: {len(views)} views")
+
+
 def main():
     require_opencv("gen_calib.py")
+    fisheye_stereo_synthetic()
     fisheye_synthetic()
     thin_prism_synthetic()
     cv2.setNumThreads(1)

@@ -157,3 +157,60 @@ fn fisheye_calibration_recovers_the_camera_as_opencv_does() {
         cal.rms_px
     );
 }
+
+/// A fisheye stereo pair (12 cm, the right camera turned 3 degrees) from synthetic corners:
+/// the rig and both cameras within 3 sigma of the truth.
+#[test]
+fn fisheye_stereo_recovers_the_rig() {
+    use visnav_calib::{StereoOptions, calibrate_stereo};
+    let path = format!(
+        "{}/tests/golden/fisheye_stereo_synthetic.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let g: Value = serde_json::from_str(&std::fs::read_to_string(path).expect("golden")).unwrap();
+    let side = |key: &str| -> Vec<BoardView> {
+        g["views"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| {
+                let px: Vec<Point2<f64>> = v[key]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|p| Point2::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+                    .collect();
+                BoardView::from_points(&board(), &px).unwrap()
+            })
+            .collect()
+    };
+    let fisheye = CameraOptions {
+        distortion: DistortionModel::Fisheye,
+        ..CameraOptions::default()
+    };
+    let opts = StereoOptions {
+        left: fisheye,
+        right: fisheye,
+        outliers: OutlierPolicy::KEEP_ALL,
+        ..StereoOptions::default()
+    };
+    let cal = calibrate_stereo(&side("left"), &side("right"), (1280, 960), &opts).unwrap();
+    assert!(matches!(cal.left, Lens::Fisheye(_)) && matches!(cal.right, Lens::Fisheye(_)));
+    let t_truth = f(&g["truth"]["T"]);
+    let mut worst: f64 = 0.0;
+    for j in 0..3 {
+        worst = worst.max((cal.t[j] - t_truth[j]).abs() / cal.rig_std_dev[3 + j]);
+    }
+    let rv = visnav_geom::so3::rvec_from_matrix(&cal.r).unwrap();
+    let rv_truth = [0.0, 0.0524, 0.0];
+    for j in 0..3 {
+        worst = worst.max((rv[j] - rv_truth[j]).abs() / cal.rig_std_dev[j]);
+    }
+    eprintln!(
+        "fisheye stereo: rms {:.4} px, T {:?} (truth {t_truth:?}), worst {worst:.2} sigma",
+        cal.rms_px,
+        cal.t.as_slice()
+    );
+    assert!(worst < 3.0, "{worst} sigma");
+    assert!(cal.rms_px < 0.22, "rms {}", cal.rms_px);
+}

@@ -47,6 +47,21 @@ pub fn camera_from_document(doc: &Document) -> Result<CameraModel, IoError> {
 /// name, and the Kannala-Brandt name of Kalibr and others).
 const FISHEYE_NAMES: [&str; 3] = ["fisheye", "equidistant", "kannala_brandt"];
 
+/// An error for a file that says it holds a fisheye calibration, read as the standard model.
+fn refuse_fisheye(doc: &Document) -> Result<(), IoError> {
+    if declares_fisheye(doc) {
+        return Err(IoError::InvalidCamera {
+            path: doc.path.clone(),
+            key: "distortion_model".to_owned(),
+            line: doc.line_of("distortion_model"),
+            source: visnav_geom::GeomError::UnsupportedDistortion {
+                why: "this is a fisheye calibration: read it as one (visnav_io::read_fisheye_camera, read_fisheye_stereo)",
+            },
+        });
+    }
+    Ok(())
+}
+
 /// True when the file says it holds a fisheye calibration.
 fn declares_fisheye(doc: &Document) -> bool {
     doc.get("distortion_model")
@@ -58,16 +73,7 @@ fn camera_from_parts(
     doc: &Document,
     fallback_size: Option<(u32, u32)>,
 ) -> Result<CameraModel, IoError> {
-    if declares_fisheye(doc) {
-        return Err(IoError::InvalidCamera {
-            path: doc.path.clone(),
-            key: "distortion_model".to_owned(),
-            line: doc.line_of("distortion_model"),
-            source: visnav_geom::GeomError::UnsupportedDistortion {
-                why: "this is a fisheye calibration: read it as one (visnav_io::read_fisheye_camera)",
-            },
-        });
-    }
+    refuse_fisheye(doc)?;
     let (width, height) =
         image_size(doc)?
             .or(fallback_size)
@@ -156,6 +162,75 @@ pub fn fisheye_to_map(camera: &FisheyeModel) -> Map {
 pub fn write_fisheye_camera(path: impl AsRef<Path>, camera: &FisheyeModel) -> Result<(), IoError> {
     let path = path.as_ref();
     filestorage::write(path, &fisheye_to_map(camera), Format::from_path(path))
+}
+
+/// A stereo pair of fisheye cameras (`cv2.fisheye.stereoCalibrate`'s `K1 D1 K2 D2 R T`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FisheyeStereo {
+    /// The left camera.
+    pub left: FisheyeModel,
+    /// The right camera (same image size).
+    pub right: FisheyeModel,
+    /// Rotation right_from_left (`R`).
+    pub r: Matrix3<f64>,
+    /// Translation right_from_left (`T`), metres.
+    pub t: Vector3<f64>,
+}
+
+/// Writes a fisheye stereo calibration: `image_width image_height distortion_model K1 D1 K2
+/// D2 R T`, each `D` 1x4.
+pub fn write_fisheye_stereo(path: impl AsRef<Path>, calib: &FisheyeStereo) -> Result<(), IoError> {
+    let path = path.as_ref();
+    let map = Map::new()
+        .with("image_width", calib.left.width)
+        .with("image_height", calib.left.height)
+        .with("distortion_model", "fisheye")
+        .with("K1", k_mat(&calib.left.intrinsics))
+        .with("D1", mat_rows(1, 4, &calib.left.distortion.to_opencv()))
+        .with("K2", k_mat(&calib.right.intrinsics))
+        .with("D2", mat_rows(1, 4, &calib.right.distortion.to_opencv()))
+        .with("R", mat_rows(3, 3, calib.r.transpose().as_slice()))
+        .with("T", mat_rows(3, 1, calib.t.as_slice()));
+    filestorage::write(path, &map, Format::from_path(path))
+}
+
+/// Reads what [`write_fisheye_stereo`] writes.
+pub fn read_fisheye_stereo(path: impl AsRef<Path>) -> Result<FisheyeStereo, IoError> {
+    let doc = filestorage::read(path)?;
+    let (width, height) = image_size(&doc)?.ok_or_else(|| IoError::MissingKey {
+        path: doc.path.clone(),
+        key: "image_width or image_size or imageSize".to_owned(),
+    })?;
+    let camera = |k_key: &str, d_key: &str| -> Result<FisheyeModel, IoError> {
+        doc.require(k_key)?;
+        doc.require(d_key)?;
+        let intrinsics = intrinsics(&doc, k_key)?;
+        let m = doc.mat(d_key)?;
+        if m.dt.channels != 1 || m.data.len() != 4 {
+            return Err(shape_error(
+                &doc,
+                d_key,
+                "4 coefficients (k1..k4), one channel".to_owned(),
+                m,
+            ));
+        }
+        let invalid = |source| IoError::InvalidCamera {
+            path: doc.path.clone(),
+            key: d_key.to_owned(),
+            line: doc.line_of(d_key),
+            source,
+        };
+        let distortion = FisheyeDistortion::from_opencv(&m.data).map_err(invalid)?;
+        FisheyeModel::new(width, height, intrinsics, distortion).map_err(invalid)
+    };
+    let left = camera("K1", "D1")?;
+    let right = camera("K2", "D2")?;
+    Ok(FisheyeStereo {
+        left,
+        right,
+        r: Matrix3::from_row_slice(&fixed(&doc, "R", 3, 3, false)?),
+        t: Vector3::from_row_slice(&fixed(&doc, "T", 3, 1, true)?),
+    })
 }
 
 /// Writes a mono calibration; `.xml` paths get XML, others YAML (`%YAML 1.2`, as OpenCV 5).
@@ -272,6 +347,7 @@ pub fn stereo_from_document(doc: &Document) -> Result<StereoCalibration, IoError
 }
 
 fn stereo_parts(intr: &Document, extr: &Document) -> Result<StereoCalibration, IoError> {
+    refuse_fisheye(intr)?;
     let image_size = image_size(intr)?;
     let (k1_key, _) = intr.require_any(&["K1", "M1"])?;
     let (k2_key, _) = intr.require_any(&["K2", "M2"])?;

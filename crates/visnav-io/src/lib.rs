@@ -53,10 +53,11 @@ mod ros;
 pub mod source;
 
 pub use calib::{
-    Rectification, StereoCalibration, camera_from_document, camera_to_map, fisheye_to_map,
-    read_camera, read_camera_with_fallback_size, read_fisheye_camera, read_stereo,
-    read_stereo_pair, stereo_from_document, stereo_to_map, write_camera, write_camera_as,
-    write_fisheye_camera, write_stereo, write_stereo_as,
+    FisheyeStereo, Rectification, StereoCalibration, camera_from_document, camera_to_map,
+    fisheye_to_map, read_camera, read_camera_with_fallback_size, read_fisheye_camera,
+    read_fisheye_stereo, read_stereo, read_stereo_pair, stereo_from_document, stereo_to_map,
+    write_camera, write_camera_as, write_fisheye_camera, write_fisheye_stereo, write_stereo,
+    write_stereo_as,
 };
 pub use error::IoError;
 pub use filestorage::{Document, Format, Map, Mat, Node, Seq};

@@ -38,6 +38,22 @@ fn fisheye_files_round_trip_and_are_not_misread() {
         let err = visnav_io::read_camera(&path).unwrap_err().to_string();
         assert!(err.contains("fisheye"), "{err}");
     }
+    // A fisheye stereo pair round-trips; read_stereo refuses it.
+    let stereo = visnav_io::FisheyeStereo {
+        left: cam,
+        right: cam,
+        r: nalgebra::Matrix3::identity(),
+        t: nalgebra::Vector3::new(-0.12, 0.001, 0.0),
+    };
+    let sp = dir.join("stereo.yml");
+    visnav_io::write_fisheye_stereo(&sp, &stereo).unwrap();
+    assert_eq!(visnav_io::read_fisheye_stereo(&sp).unwrap(), stereo);
+    assert!(
+        visnav_io::read_stereo(&sp)
+            .unwrap_err()
+            .to_string()
+            .contains("fisheye")
+    );
     // A standard 5-coefficient file is not a fisheye one.
     let std_path = dir.join("std.yml");
     let standard = visnav_geom::CameraModel::new(

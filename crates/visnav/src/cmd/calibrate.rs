@@ -484,11 +484,6 @@ fn stereo(common: &Common, left: &[PathBuf], right: &[PathBuf], fix_intrinsic: b
             right.len()
         );
     }
-    if common.fisheye {
-        bail!(
-            "--fisheye: stereo files of fisheye cameras are not written yet; calibrate each camera with `visnav calibrate mono --fisheye`"
-        );
-    }
     let spec = BoardSpec::parse(&common.board)?;
     let mut finder = BoardFinder::new(&spec)?;
     let t0 = Instant::now();
@@ -524,23 +519,32 @@ fn stereo(common: &Common, left: &[PathBuf], right: &[PathBuf], fix_intrinsic: b
     let t1 = Instant::now();
     let mut cal = calibrate_stereo(&lv, &rv, size, &options).context("calibrating the pair")?;
     let t_cal = t1.elapsed().as_secs_f64();
-    let (Some(left_cam), Some(right_cam)) =
-        (cal.left.standard().copied(), cal.right.standard().copied())
-    else {
-        bail!("the stereo calibration returned a fisheye camera for a standard model");
-    };
-    let file = visnav_io::StereoCalibration {
-        image_size: Some(size),
-        k1: left_cam.intrinsics,
-        d1: left_cam.distortion,
-        k2: right_cam.intrinsics,
-        d2: right_cam.distortion,
-        r: cal.r,
-        t: cal.t,
-        rectification: None,
-    };
-    visnav_io::write_stereo(&common.out, &file)
-        .with_context(|| format!("writing {}", common.out.display()))?;
+    match (cal.left, cal.right) {
+        (Lens::Standard(l), Lens::Standard(r)) => {
+            let file = visnav_io::StereoCalibration {
+                image_size: Some(size),
+                k1: l.intrinsics,
+                d1: l.distortion,
+                k2: r.intrinsics,
+                d2: r.distortion,
+                r: cal.r,
+                t: cal.t,
+                rectification: None,
+            };
+            visnav_io::write_stereo(&common.out, &file)
+        }
+        (Lens::Fisheye(l), Lens::Fisheye(r)) => visnav_io::write_fisheye_stereo(
+            &common.out,
+            &visnav_io::FisheyeStereo {
+                left: l,
+                right: r,
+                r: cal.r,
+                t: cal.t,
+            },
+        ),
+        _ => bail!("the two cameras came back in different lens models"),
+    }
+    .with_context(|| format!("writing {}", common.out.display()))?;
     reindex(&mut cal.left_mono, &pairs, left.len());
     reindex(&mut cal.right_mono, &pairs, left.len());
     let cov_l = Coverage::new(&all_views(&fl), &cal.left_mono.poses, size);
@@ -577,10 +581,10 @@ fn stereo(common: &Common, left: &[PathBuf], right: &[PathBuf], fix_intrinsic: b
         }
         let report = json!({
             "rms_px": cal.rms_px,
-            "K1": rows3(&left_cam.intrinsics.to_matrix_rows()),
-            "D1": left_cam.distortion.to_opencv(),
-            "K2": rows3(&right_cam.intrinsics.to_matrix_rows()),
-            "D2": right_cam.distortion.to_opencv(),
+            "K1": rows3(&cal.left.intrinsics().to_matrix_rows()),
+            "D1": cal.left.distortion_opencv(),
+            "K2": rows3(&cal.right.intrinsics().to_matrix_rows()),
+            "D2": cal.right.distortion_opencv(),
             "R": [[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]],
             "T": [cal.t.x, cal.t.y, cal.t.z],
             "baseline_m": cal.t.norm(),
