@@ -170,9 +170,9 @@ impl Lens {
     }
 
     /// The parameter vector of this camera.
-    pub(crate) fn to_array(&self) -> [f64; NP] {
+    pub(crate) fn to_array(self) -> [f64; NP] {
         match self {
-            Self::Standard(c) => to_array(c),
+            Self::Standard(c) => to_array(&c),
             Self::Fisheye(f) => {
                 let k = &f.intrinsics;
                 let d = &f.distortion;

@@ -24,7 +24,7 @@ use crate::homography::{
 use crate::model::NP;
 use crate::model::{self, CameraOptions, DistortionModel, Layout, Lens};
 use crate::solver::{self, BlockProblem, Solution, SolverSettings, ViewLinearization};
-use crate::uncertainty::UncertaintyBasis;
+use crate::uncertainty::{UncertaintyBasis, ViewBasis};
 use crate::views::{BoardPose, BoardView, MIN_POINTS_PER_VIEW, check_view};
 use nalgebra::{DMatrix, DVector, Point2, Point3, SMatrix, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
@@ -558,7 +558,7 @@ fn reject_corners(
     let sigma = robust_sigma(&all);
     let bound = sigmas * sigma;
     let mut out = Vec::new();
-    if !(bound > 0.0) {
+    if bound.is_nan() || bound <= 0.0 {
         return Ok(out);
     }
     for (k, &vi) in index.iter().enumerate() {
@@ -631,7 +631,12 @@ fn finish(
             .zip(&solution.view_blocks)
             .map(|(l, (e, d_inv))| {
                 let (rvec, tvec) = split_pose(l);
-                (rvec, tvec, e.clone(), *d_inv)
+                ViewBasis {
+                    rvec,
+                    tvec,
+                    e: e.clone(),
+                    d_inv: *d_inv,
+                }
             })
             .collect(),
     };

@@ -335,10 +335,7 @@ pub(crate) fn solve<P: BlockProblem>(
         };
         let trial_g: Vec<f64> = global.iter().zip(dg.iter()).map(|(x, d)| x + d).collect();
         let trial_l: Vec<Vector6<f64>> = local.iter().zip(&dl).map(|(x, d)| x + d).collect();
-        let trial_cost = match cost_of(problem, &trial_g, &trial_l) {
-            Ok(c) => c,
-            Err(_) => f64::INFINITY,
-        };
+        let trial_cost = cost_of(problem, &trial_g, &trial_l).unwrap_or(f64::INFINITY);
         if trial_cost < at.cost {
             let small_step = global
                 .iter()

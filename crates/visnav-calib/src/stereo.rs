@@ -360,17 +360,14 @@ pub fn calibrate_stereo(
             needed: 1,
         });
     }
-    let comp = |f: &dyn Fn(&(Vector3<f64>, Vector3<f64>)) -> f64| -> f64 {
-        median(rig_samples.iter().map(f).collect())
-    };
-    let rig0 = [
-        comp(&|s| s.0.x),
-        comp(&|s| s.0.y),
-        comp(&|s| s.0.z),
-        comp(&|s| s.1.x),
-        comp(&|s| s.1.y),
-        comp(&|s| s.1.z),
-    ];
+    let rig0: [f64; 6] = std::array::from_fn(|c| {
+        median(
+            rig_samples
+                .iter()
+                .map(|(r, t)| if c < 3 { r[c] } else { t[c - 3] })
+                .collect(),
+        )
+    });
     let refine = options.intrinsics == StereoIntrinsics::Refine;
     let start = |mono: &MonoCalibration, known: Option<Lens>| match (refine, known) {
         (false, Some(k)) => k.to_array(),

@@ -40,8 +40,21 @@ pub struct UncertaintyBasis {
     pub(crate) global: Vec<f64>,
     pub(crate) variance: f64,
     pub(crate) s_inv: DMatrix<f64>,
-    /// Per used view: rvec, tvec, `E_i`, `D_i^-1`.
-    pub(crate) views: Vec<(Vector3<f64>, Vector3<f64>, DMatrix<f64>, Matrix6<f64>)>,
+    /// Per used view, what its pose contributes.
+    pub(crate) views: Vec<ViewBasis>,
+}
+
+/// One view's pose and its Schur pieces at the solution.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct ViewBasis {
+    /// `camera_from_board` rotation vector.
+    pub rvec: Vector3<f64>,
+    /// `camera_from_board` translation.
+    pub tvec: Vector3<f64>,
+    /// `E_i = B_i D_i^-1`.
+    pub e: DMatrix<f64>,
+    /// `D_i^-1`.
+    pub d_inv: Matrix6<f64>,
 }
 
 impl UncertaintyBasis {
@@ -89,7 +102,13 @@ impl UncertaintyBasis {
         let n = self.views.len().max(1) as f64;
         let mut w = jg.transpose();
         let mut local_part = Matrix2::zeros();
-        for (rvec, tvec, e, d_inv) in &self.views {
+        for ViewBasis {
+            rvec,
+            tvec,
+            e,
+            d_inv,
+        } in &self.views
+        {
             let r = matrix_from_rvec(rvec);
             let p_board = if at_infinity {
                 r.transpose() * p

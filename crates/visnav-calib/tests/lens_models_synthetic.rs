@@ -1,7 +1,13 @@
-//! The fisheye, 12-coefficient (thin prism) and 14-coefficient (tilted sensor) models calibrated from synthetic corners of
+//! The fisheye, 12-coefficient (thin prism) and 14-coefficient (tilted sensor) models
+//! calibrated from synthetic corners of
 //! known cameras (tools/golden/gen_calib.py: OpenCV's projection plus Gaussian noise), against
 //! the truth (3 sigma) and against OpenCV's calibration on the same corners.
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "test")]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    reason = "test"
+)]
 
 use nalgebra::{Point2, Point3};
 use serde_json::Value;
@@ -198,13 +204,13 @@ fn fisheye_stereo_recovers_the_rig() {
     assert!(matches!(cal.left, Lens::Fisheye(_)) && matches!(cal.right, Lens::Fisheye(_)));
     let t_truth = f(&g["truth"]["T"]);
     let mut worst: f64 = 0.0;
-    for j in 0..3 {
-        worst = worst.max((cal.t[j] - t_truth[j]).abs() / cal.rig_std_dev[3 + j]);
+    for (j, t) in t_truth.iter().enumerate() {
+        worst = worst.max((cal.t[j] - t).abs() / cal.rig_std_dev[3 + j]);
     }
     let rv = visnav_geom::so3::rvec_from_matrix(&cal.r).unwrap();
     let rv_truth = [0.0, 0.0524, 0.0];
-    for j in 0..3 {
-        worst = worst.max((rv[j] - rv_truth[j]).abs() / cal.rig_std_dev[j]);
+    for (j, r) in rv_truth.iter().enumerate() {
+        worst = worst.max((rv[j] - r).abs() / cal.rig_std_dev[j]);
     }
     eprintln!(
         "fisheye stereo: rms {:.4} px, T {:?} (truth {t_truth:?}), worst {worst:.2} sigma",

@@ -1,7 +1,12 @@
 //! Calibration of OpenCV's 13 stereo chessboard pairs (../shared/realdata/
 //! opencv_stereo_chessboard_9x6) from OpenCV's own corners, against OpenCV 5.1's results on the
 //! same corners (tools/golden/gen_calib.py wrote both into tests/golden).
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "test")]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    reason = "test"
+)]
 
 use nalgebra::{Point2, Point3};
 use serde_json::Value;

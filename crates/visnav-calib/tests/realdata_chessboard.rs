@@ -3,7 +3,12 @@
 //! chessboard detector, cameras and rig calibrated by VisNav, against OpenCV 5.1's pipeline
 //! on the same images (tests/golden/opencv_chessboard_9x6.json, tools/golden/gen_calib.py:
 //! findChessboardCorners + cornerSubPix, calibrateCamera, stereoCalibrate).
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "test")]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    reason = "test"
+)]
 
 use serde_json::Value;
 use std::path::PathBuf;

@@ -1,7 +1,7 @@
 //! Calibration from simulator renders of a ChArUco board, where the camera is known exactly:
 //! the recovered parameters fall within their reported 3-sigma bounds, and the board's layout
 //! (OpenCV's before and after 4.6) is read from the markers, not assumed.
-#![allow(clippy::unwrap_used, reason = "test")]
+#![allow(clippy::unwrap_used, clippy::panic, reason = "test")]
 
 use std::sync::Arc;
 use visnav_calib::{BoardFinder, BoardSpec, CharucoLayout, MonoOptions, calibrate_mono};

@@ -254,7 +254,7 @@ impl FisheyeModel {
         }
         let (f, _) = self.distortion.theta_d(theta);
         let residual = (f - td).abs();
-        if !(residual < 1e-9 * td.max(1.0)) {
+        if residual.is_nan() || residual >= 1e-9 * td.max(1.0) {
             return Err(GeomError::UndistortDidNotConverge {
                 x: xd,
                 y: yd,

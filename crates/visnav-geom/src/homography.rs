@@ -80,7 +80,7 @@ pub fn homography_dlt(plane: &[[f64; 2]], image: &[[f64; 2]]) -> Option<Matrix3<
         eig.eigenvalues[order[8]],
     );
     // A second (near-)zero eigenvalue: the points do not determine H.
-    if !(second > 1e-12 * largest) || !smallest.is_finite() {
+    if second.is_nan() || second <= 1e-12 * largest || !smallest.is_finite() {
         return None;
     }
     let h = eig.eigenvectors.column(order[0]);
