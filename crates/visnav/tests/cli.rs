@@ -633,6 +633,26 @@ fn calibrate_stereo_from_charuco_renders_and_diff() {
     }
     let s = visnav_io::read_stereo(&out).unwrap();
     assert!((s.t - nalgebra::Vector3::new(t[0], t[1], t[2])).norm() < 1e-12);
+    // cv2.FileStorage reads the stereo file: K1 and T as written.
+    let py = Command::new("python3")
+        .args([
+            "-c",
+            "import sys, cv2; fs = cv2.FileStorage(sys.argv[1], cv2.FILE_STORAGE_READ); print(repr(float(fs.getNode('K1').mat()[0, 0])), repr(float(fs.getNode('T').mat()[0, 0])))",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .expect("python3 runs");
+    assert!(
+        py.status.success(),
+        "cv2 could not read it: {}",
+        String::from_utf8_lossy(&py.stderr)
+    );
+    let text = String::from_utf8_lossy(&py.stdout);
+    let f: Vec<f64> = text
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(f, vec![s.k1.fx, s.t.x]);
     // diff: a calibration against itself is 0; against the truth, a fraction of a pixel.
     let left_yml = dir.join("left.yml");
     visnav_io::write_camera(&left_yml, &s.left().unwrap()).unwrap();
