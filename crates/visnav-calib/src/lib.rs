@@ -44,6 +44,7 @@
 
 pub mod board;
 pub mod coverage;
+pub mod diff;
 mod error;
 pub mod homography;
 pub mod model;
@@ -55,6 +56,7 @@ pub mod views;
 
 pub use board::{BoardFinder, BoardSpec, CharucoLayout, FoundBoard};
 pub use coverage::Coverage;
+pub use diff::{DiffAlignment, ProjectionDifference, projection_difference};
 pub use error::CalibError;
 pub use model::{CameraOptions, DistortionModel, Lens};
 pub use mono::{

@@ -675,10 +675,26 @@ fn calibrate_stereo_from_charuco_renders_and_diff() {
     ]));
     let median = d["difference_px"]["median"].as_f64().unwrap();
     eprintln!("calibrated vs true left camera: {}", d["difference_px"]);
-    // Measured 0.118 px.
+    // Measured 0.0098 px once the rotation between the two camera frames is fitted (mrcal's
+    // way), 0.118 px without it (the --no-rotation run below): the calibration's error is
+    // mostly where it puts the camera frame, which the uncertainty (0.151 px at the centre,
+    // mean-frames) covers.
     assert!(
-        median < 0.14,
+        median < 0.012,
         "median difference from the truth {median} px"
+    );
+    let d = json(&visnav(&[
+        "calibrate",
+        "diff",
+        left_yml.to_str().unwrap(),
+        truth_yml.to_str().unwrap(),
+        "--json",
+        "--no-rotation",
+    ]));
+    let median = d["difference_px"]["median"].as_f64().unwrap();
+    assert!(
+        (0.05..0.14).contains(&median),
+        "without the rotation: {median} px"
     );
 }
 

@@ -13,9 +13,9 @@ use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use visnav_calib::{
-    BoardFinder, BoardSpec, BoardView, CameraOptions, Coverage, DistortionModel, Lens,
-    MonoCalibration, MonoOptions, OutlierPolicy, StereoIntrinsics, StereoOptions, calibrate_mono,
-    calibrate_stereo,
+    BoardFinder, BoardSpec, BoardView, CameraOptions, Coverage, DiffAlignment, DistortionModel,
+    Lens, MonoCalibration, MonoOptions, OutlierPolicy, StereoIntrinsics, StereoOptions,
+    calibrate_mono, calibrate_stereo,
 };
 use visnav_image::Image;
 
@@ -58,6 +58,10 @@ pub enum Command {
         /// Print the comparison as JSON.
         #[arg(long)]
         json: bool,
+        /// Compare the models in one camera frame, without first fitting the rotation between
+        /// the two calibrations' camera frames (mrcal fits it by default, as here).
+        #[arg(long)]
+        no_rotation: bool,
     },
 }
 
@@ -150,7 +154,12 @@ pub fn run(cmd: Command) -> Result<()> {
             right,
             fix_intrinsic,
         } => stereo(&common, &left, &right, fix_intrinsic),
-        Command::Diff { a, b, json } => diff(&a, &b, json),
+        Command::Diff {
+            a,
+            b,
+            json,
+            no_rotation,
+        } => diff(&a, &b, json, no_rotation),
     }
 }
 
@@ -613,9 +622,9 @@ fn stereo(common: &Common, left: &[PathBuf], right: &[PathBuf], fix_intrinsic: b
     Ok(())
 }
 
-/// Projection difference of two models of one camera over a grid: each pixel of `a` is
-/// unprojected to its ray and projected with `b`.
-fn diff(a: &Path, b: &Path, as_json: bool) -> Result<()> {
+/// Projection difference of two models of one camera over a grid
+/// ([`visnav_calib::projection_difference`]).
+fn diff(a: &Path, b: &Path, as_json: bool, no_rotation: bool) -> Result<()> {
     let ca = read_lens(a).with_context(|| format!("reading {}", a.display()))?;
     let cb = read_lens(b).with_context(|| format!("reading {}", b.display()))?;
     let ((wa, ha), (wb, hb)) = (ca.size(), cb.size());
@@ -626,33 +635,30 @@ fn diff(a: &Path, b: &Path, as_json: bool) -> Result<()> {
             b.display(),
         );
     }
-    let (cols, rows) = (32usize, 24usize);
-    let mut values = Vec::with_capacity(cols * rows);
-    for r in 0..rows {
-        for c in 0..cols {
-            let px = nalgebra::Point2::new(
-                (c as f64 + 0.5) * f64::from(wa) / cols as f64 - 0.5,
-                (r as f64 + 0.5) * f64::from(ha) / rows as f64 - 0.5,
-            );
-            let ray = ca.undistort_pixel(&px)?;
-            let q = cb.project(&nalgebra::Point3::new(ray.x, ray.y, 1.0))?;
-            values.push((q - px).norm());
-        }
-    }
-    let centre = values[(rows / 2) * cols + cols / 2];
-    let max = values.iter().copied().fold(0.0, f64::max);
-    let mut sorted = values.clone();
-    sorted.sort_by(f64::total_cmp);
-    let median = sorted[sorted.len() / 2];
+    let alignment = if no_rotation {
+        DiffAlignment::None
+    } else {
+        DiffAlignment::FitRotation
+    };
+    let d = visnav_calib::projection_difference(&ca, &cb, 32, 24, alignment)?;
+    let (centre, median, max) = (d.centre_px, d.median_px, d.max_px);
     let map = side_path(a, "diff.png");
-    write_field_png(&map, (wa, ha), cols, rows, &values, max.max(1e-9))?;
+    write_field_png(
+        &map,
+        (wa, ha),
+        d.columns,
+        d.rows,
+        &d.values_px,
+        max.max(1e-9),
+    )?;
     if as_json {
         println!(
             "{}",
             serde_json::to_string_pretty(&json!({
                 "a": a, "b": b,
                 "difference_px": {"centre": centre, "median": median, "max": max},
-                "grid": {"columns": cols, "rows": rows, "values_px": values},
+                "rotation_fitted_deg": if no_rotation { None } else { Some(d.rotation_deg) },
+                "grid": {"columns": d.columns, "rows": d.rows, "values_px": d.values_px},
                 "map": map,
             }))?
         );
