@@ -23,7 +23,8 @@ use visnav_image::Image;
 #[derive(Debug, clap::Subcommand)]
 pub enum Command {
     /// Calibrate one camera: `visnav calibrate mono --board chessboard:9x6:0.025 left*.jpg
-    /// --out cam.yml --json`.
+    /// --out cam.yml --json`. Writes the calibration and, next to it, `<stem>.coverage.png`
+    /// (corners per cell) and `<stem>.uncertainty.png` (projection uncertainty, 0-1 px).
     Mono {
         #[command(flatten)]
         common: Common,
