@@ -84,6 +84,7 @@
 pub mod combined;
 pub mod error;
 pub mod eval;
+mod fft_corr;
 pub mod keyframe;
 pub mod lk;
 pub mod magnify;

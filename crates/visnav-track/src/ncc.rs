@@ -1,4 +1,5 @@
-//! Zero-mean normalized cross-correlation of a template over a search window, by brute force.
+//! Zero-mean normalized cross-correlation of a template over a search window, by brute force
+//! or through the DFT.
 //!
 //! The score is OpenCV's `TM_CCOEFF_NORMED` (Lewis, "Fast normalized cross-correlation",
 //! Vision Interface 1995): for the template `T` (`n = w * h` pixels) placed with its top-left
@@ -18,12 +19,14 @@
 //! vectorises it with the baseline SSE2 instruction set (`mulps` and `addps` on unaligned
 //! loads). The normalisation runs over row slices of the integral tables and vectorises too.
 //!
-//! Cost (`python3 tools/peer/peer_track.py`, one core of the shared 2-core development
-//! machine): a 21x21 template over a 141x141 window (121x121 placements) takes 0.53 ms, 1.4x
-//! OpenCV's `matchTemplate` (0.38 ms, which correlates through a DFT and dispatches to
-//! AVX-512 at run time); built with `RUSTFLAGS="-C target-cpu=native"` (AVX2 and FMA) it takes
-//! 0.31 ms, 0.82x OpenCV's. Integer `pmaddwd` kernels were tried and lost to this one under
-//! SSE2: LLVM split each pair product into two masked multiplies.
+//! Where the direct sum would cost more than two 2-D DFTs (large templates, as the tracker's
+//! 21x21), the correlation goes through the DFT instead (`fft_corr`, as OpenCV's `crossCorr`);
+//! the normalisation is the same. Cost (`python3 tools/peer/peer_track.py`, one core of the
+//! shared 2-core development machine): a 21x21 template over a 141x141 window (121x121
+//! placements) takes 0.31 ms through the DFT, 0.53x OpenCV's `matchTemplate` in the same run;
+//! the direct kernel took 0.53 ms there (1.4x OpenCV's; 0.82x built with `target-cpu=native`).
+//! Integer `pmaddwd` kernels were tried and lost to the direct one under SSE2: LLVM split each
+//! pair product into two masked multiplies.
 //!
 //! Like OpenCV, a window without contrast scores 0, and a ratio that rounding pushes just past
 //! +-1 is clamped. Unlike OpenCV (which returns all ones), a flat template is an error
@@ -36,6 +39,7 @@
 //! outside an exclusion radius and the peak's curvature.
 
 use crate::error::{Result, TrackError};
+use crate::fft_corr::{FftCorrelator, fft_is_faster};
 use visnav_image::{ImageView, IntegralImage};
 
 /// Positions scored together by the correlation kernel (four SSE2 registers of accumulators).
@@ -88,6 +92,10 @@ pub struct NccMatcher {
     scores: Vec<f32>,
     sw: usize,
     sh: usize,
+    /// Bumped by every [`NccMatcher::set_template`], so the FFT route's cached spectrum
+    /// follows the template.
+    generation: u64,
+    fft: FftCorrelator,
 }
 
 fn gray(view: &ImageView<'_, u8>) -> Result<()> {
@@ -144,6 +152,7 @@ impl NccMatcher {
                 .extend(row.iter().map(|&p| f32::from(p) - m0 as f32));
         }
         self.tmpl_residual_mean = mean - m0;
+        self.generation += 1;
         // sum (T - mean)^2 = sum T^2 - n mean^2, exactly from the integer sums.
         self.tmpl_norm = (sum2 as f64 - sum as f64 * mean).max(0.0).sqrt();
         Ok(())
@@ -180,16 +189,31 @@ impl NccMatcher {
         self.sw = ww - self.tw + 1;
         self.sh = wh - self.th + 1;
         self.scores.resize(self.sw * self.sh, 0.0);
-        correlate(
-            &self.window,
-            ww,
-            &self.tmpl,
-            self.tw,
-            self.th,
-            &mut self.scores,
-            self.sw,
-            self.sh,
-        );
+        if fft_is_faster(self.tw, self.th, ww, wh) {
+            self.fft.correlate(
+                &self.window,
+                ww,
+                wh,
+                &self.tmpl,
+                self.tw,
+                self.th,
+                self.generation,
+                &mut self.scores,
+                self.sw,
+                self.sh,
+            );
+        } else {
+            correlate(
+                &self.window,
+                ww,
+                &self.tmpl,
+                self.tw,
+                self.th,
+                &mut self.scores,
+                self.sw,
+                self.sh,
+            );
+        }
         self.normalize();
         Ok(())
     }
