@@ -7,6 +7,15 @@ Run from the repository root:
 
     python3 tools/golden/gen_chessboard.py          # writes the JSON
     python3 tools/golden/gen_chessboard.py --time   # also times OpenCV on one thread
+    python3 tools/golden/gen_chessboard.py --peers OURS.json
+
+`--peers` compares detectors by what calibration needs: cv2.calibrateCamera (5 coefficients)
+on the 13 canonical views of each camera (pair 10 left out, as OpenCV's sample does) from
+OpenCV's cornerSubPix corners, SB's (on the views SB finds), the `calib-targets` package's
+(PyPI, when installed: `pip install calib-targets`) and ours, which
+`VISNAV_CHESSBOARD_DUMP=OURS.json cargo test -p visnav-detect --test chessboard_realdata`
+writes. A lower RMS reprojection error on the same views means corners that fit one camera
+model better. It writes nothing.
 
 Per image, three corner lists (OpenCV's order, pixel centres at integers):
 - `corners`: cv2.findChessboardCorners(img, (9, 6), CALIB_CB_ADAPTIVE_THRESH |
@@ -119,6 +128,57 @@ def time_opencv(images):
     return best
 
 
+def peers(ours_path):
+    """Calibration RMS and fx from each detector's corners (see the module docstring)."""
+    with open(OUT) as f:
+        golden = {r["file"]: r for r in json.load(f)["images"]}
+    with open(ours_path) as f:
+        ours = {k: np.array(v) for k, v in json.load(f).items()}
+    sources = {"opencv cornerSubPix": {k: np.array(r["subpix"]) for k, r in golden.items()
+                                       if r["subpix"]},
+               "ours (saddle)": ours}
+    # SB starts from the other end on these photos: orient it by our corners.
+    sb = {}
+    for k, r in golden.items():
+        if r["sb"] and k in ours:
+            c = np.array(r["sb"])
+            sb[k] = c if np.linalg.norm(c[0] - ours[k][0]) < np.linalg.norm(c[0] - ours[k][-1]) \
+                else c[::-1]
+    sources["opencv SB"] = sb
+    try:
+        import calib_targets
+        ct, t = {}, 0.0
+        for k in ours:
+            img = load(k)
+            t0 = time.perf_counter()
+            res = calib_targets.detect_chessboard(img)
+            t += time.perf_counter() - t0
+            n = 0 if res is None else len(res.corners)
+            if n != 54:
+                print(f"calib-targets: {k}: {n} corners, not 54: left out")
+                continue
+            pos = np.array([c.position for c in res.corners])
+            # Its labelling is its own: take the corner nearest each of ours.
+            ct[k] = pos[[int(np.argmin(np.linalg.norm(pos - p, axis=1))) for p in ours[k]]]
+        print(f"calib-targets: {len(ct)} of {len(ours)} boards with 54 corners, {t:.3f} s")
+        sources["calib-targets"] = ct
+    except ImportError:
+        print("calib-targets not installed: left out")
+    obj = np.zeros((54, 3), np.float32)
+    obj[:, :2] = np.mgrid[0:9, 0:6].T.reshape(-1, 2) * 0.025
+    for side in ("left", "right"):
+        views = [f"{side}{i:02d}.jpg" for i in range(1, 15) if i != 10]
+        common = [v for v in views if all(v in s for s in sources.values())]
+        for name, src in sources.items():
+            for label, vs in (("13 views", [v for v in views if v in src]),
+                              (f"{len(common)} common", common)):
+                pts = [src[v].astype(np.float32).reshape(-1, 1, 2) for v in vs]
+                rms, k, _, _, _ = cv2.calibrateCamera([obj] * len(vs), pts, (640, 480), None,
+                                                      None)
+                print(f"{side:5} {name:20} {label:10} ({len(vs):2} views): RMS {rms:.4f} px, "
+                      f"fx {k[0, 0]:.2f}")
+
+
 def main():
     require_opencv("gen_chessboard.py")
     cv2.setNumThreads(1)
@@ -154,4 +214,8 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    if "--peers" in sys.argv:
+        require_opencv("gen_chessboard.py")
+        peers(sys.argv[sys.argv.index("--peers") + 1])
+    else:
+        main()

@@ -126,9 +126,16 @@ fn every_board_opencv_finds_is_found_in_its_order() {
     let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
     let (mut cv_found, mut found) = (0, 0);
     let mut worst: f64 = 0.0;
+    // `VISNAV_CHESSBOARD_DUMP=FILE` writes our corners for `gen_chessboard.py --peers FILE`
+    // (calibration RMS of every detector's corners).
+    let mut dump = serde_json::Map::new();
     for g in &golden {
         let img = load(&g.file);
         let ours = det.find(&img.view(), PATTERN).unwrap();
+        if let Some(c) = &ours {
+            let list: Vec<[f64; 2]> = c.iter().map(|p| [p.x, p.y]).collect();
+            dump.insert(g.file.clone(), serde_json::json!(list));
+        }
         let Some(cv) = &g.corners else {
             assert!(ours.is_none(), "{}: OpenCV finds no board, we do", g.file);
             continue;
@@ -174,6 +181,10 @@ fn every_board_opencv_finds_is_found_in_its_order() {
     );
     assert_eq!(found, cv_found);
     assert_eq!(cv_found, 28);
+    if let Ok(path) = std::env::var("VISNAV_CHESSBOARD_DUMP") {
+        std::fs::write(&path, serde_json::Value::Object(dump).to_string()).unwrap();
+        eprintln!("wrote our corners to {path}");
+    }
 }
 
 #[test]
