@@ -52,10 +52,14 @@ fn bench(c: &mut Criterion) {
         for img in &photos {
             assert!(det.find(&img.view(), PATTERN).unwrap().is_some());
         }
+        let mut corners = Vec::new();
         g.bench_function(name, |b| {
             b.iter(|| {
                 for img in &photos {
-                    black_box(det.find(black_box(&img.view()), PATTERN).unwrap());
+                    black_box(
+                        det.find_into(black_box(&img.view()), PATTERN, &mut corners)
+                            .unwrap(),
+                    );
                 }
             })
         });

@@ -56,6 +56,38 @@
 //!    corner's centre of symmetry and so has no bias under tilt (derived in the
 //!    [`saddle`](self) module); [`Refiner::CornerSubPix`] is OpenCV's, for parity.
 //!
+//! # Measured
+//! - **OpenCV's 28 stereo photos** (`tests/chessboard_realdata.rs`, 9x6, against OpenCV 5.1):
+//!   all 28 boards found, in OpenCV's order; every corner within 0.79 px of one of OpenCV's
+//!   estimates of it. Calibrating the 13 canonical views of each camera with
+//!   `cv2.calibrateCamera` from each detector's corners (`tools/golden/gen_chessboard.py
+//!   --peers`) gives an RMS reprojection error of 0.166 / 0.164 px (left / right) from ours,
+//!   0.408 / 0.458 px from `findChessboardCorners` + `cornerSubPix` (the 11 px half-window
+//!   drifts up to 6 px on the outer corners of the smaller boards), 0.249 / 0.249 px from
+//!   `findChessboardCornersSB` (which finds 24 of 28) and, on the 10 views every detector
+//!   finds, 0.213 / 0.222 px from the `calib-targets` crate (0.15.5; it returns 55 corners on
+//!   two photos) against our 0.164 / 0.165.
+//! - **Simulator renders with exact truth** (`tests/chessboard_sim.rs`, noisy sensor, 13
+//!   cases: roll 90 and 180 deg, tilt 60 and 70 deg, yaw 60 deg, contrast 0.3 to 0.6, no border
+//!   on a dark ground, the border covered, 8 to 60 px squares, 2 px defocus): 0.012 px RMS,
+//!   0.043 px at worst; noise-free (the refiner's bias) 0.008 px RMS against cornerSubPix's
+//!   0.026 px with a 5 px half-window and 1.7 px with 11 px, which reaches other corners on small
+//!   or steep boards. A contrast of 0.4 to 0.5 is still found (0.066 px RMS); a 75 deg tilt is
+//!   not.
+//! - **Speed** (`benches/chessboard.rs`, one core, release): the 28 photos in 50 to 58 ms with
+//!   the saddle refiner (45 to 60 ms unrefined), against 136 to 176 ms for OpenCV 5.1's
+//!   `findChessboardCorners` + `cornerSubPix` on one thread in the same runs
+//!   (`gen_chessboard.py --time`; the spread is the machine's load).
+//!
+//! # Limits
+//! - The whole `cols x rows` grid must be seen: a board cut by the image edge, or one whose
+//!   inner corner is covered, is `None` (as for OpenCV); corners within
+//!   [`ChessboardConfig::ring_radius_px`] of the image border are not detected.
+//! - A board with more inner corners than `pattern` gives the window of the strongest summed
+//!   response, which need not be the one meant; give the board's full size.
+//! - Squares of 8 px are found at the default ring radius of 5 px (tested); for smaller ones the
+//!   ring reaches the next corners, and a smaller [`ChessboardConfig::ring_radius_px`] is needed.
+//!
 //! # Example
 //! ```
 //! use visnav_detect::chessboard::{ChessboardConfig, PatternSize, find_corners};
@@ -332,8 +364,8 @@ impl Default for Refiner {
 /// 1920x1080 frames.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ChessboardConfig {
-    /// Radius of the ChESS ring, pixels (3..=10). Default 5 (the paper's): squares from about
-    /// 10 px on a side.
+    /// Radius of the ChESS ring, pixels (3..=10). Default 5 (the paper's): squares from 8 px on
+    /// a side (tested) to the whole image.
     pub ring_radius_px: u32,
     /// A candidate is the largest response in the `(2 r + 1)^2` window around it, pixels
     /// (1..=10). Default 3.
