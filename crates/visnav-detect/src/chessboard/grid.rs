@@ -45,7 +45,20 @@ pub(super) struct GridScratch {
     order: Vec<u32>,
     window: Vec<[f32; 2]>,
     cells: Vec<f32>,
+    windows: Vec<Window>,
 }
+
+/// A complete window of the labelled grid: its summed response and its offset.
+#[derive(Debug, Clone, Copy)]
+struct Window {
+    score: f32,
+    oi: usize,
+    oj: usize,
+    transposed: bool,
+}
+
+/// Complete windows checked per component, strongest first.
+const MAX_WINDOWS: usize = 8;
 
 const NONE: u32 = u32::MAX;
 
@@ -370,9 +383,11 @@ fn select_window(
     }
     let dense = &scratch.dense;
     let at = |i: usize, j: usize| dense.get(j * gw + i).copied().flatten();
-    // (window along i, window along j, transposed): rows of the pattern run along i unless
-    // transposed.
-    let mut best: Option<(f32, usize, usize, bool)> = None;
+    // Every complete window (rows of the pattern along i, or along j when transposed) with its
+    // summed response. The grown grid is often larger than the pattern (on the real photos, up
+    // to nine extra corners: T-junctions where the squares meet the white margin, which pass
+    // the edge test), so the strongest window that passes the cell check is taken.
+    scratch.windows.clear();
     for transposed in [false, true] {
         let (wi, wj) = if transposed {
             (rows, cols)
@@ -393,42 +408,53 @@ fn select_window(
                         }
                     }
                 }
-                if best.is_none_or(|b| score > b.0) {
-                    best = Some((score, oi, oj, transposed));
-                }
+                scratch.windows.push(Window {
+                    score,
+                    oi,
+                    oj,
+                    transposed,
+                });
             }
         }
         if cols == rows {
             break;
         }
     }
-    let Some((_, oi, oj, transposed)) = best else {
-        return false;
-    };
-    // window[r * cols + c]: row r, column c of the pattern (before choosing among the flips).
-    scratch.window.clear();
-    for r in 0..rows {
-        for c in 0..cols {
-            let (i, j) = if transposed {
-                (oi + r, oj + c)
-            } else {
-                (oi + c, oj + r)
-            };
-            match at(i, j).and_then(|m| cands.get(m as usize)) {
-                Some(cand) => scratch.window.push(cand.p),
-                None => return false,
+    scratch.windows.sort_by(|a, b| b.score.total_cmp(&a.score));
+    for wk in 0..scratch.windows.len().min(MAX_WINDOWS) {
+        let Window {
+            oi, oj, transposed, ..
+        } = scratch.windows[wk];
+        // window[r * cols + c]: row r, column c of the pattern (before choosing among the
+        // flips).
+        scratch.window.clear();
+        for r in 0..rows {
+            for c in 0..cols {
+                let (i, j) = if transposed {
+                    (oi + r, oj + c)
+                } else {
+                    (oi + c, oj + r)
+                };
+                if let Some(cand) = at(i, j).and_then(|m| cands.get(m as usize)) {
+                    scratch.window.push(cand.p);
+                }
             }
         }
+        if scratch.window.len() == cols * rows
+            && order_board(
+                img,
+                &scratch.window,
+                cols,
+                rows,
+                params.min_edge_contrast,
+                &mut scratch.cells,
+                out,
+            )
+        {
+            return true;
+        }
     }
-    order_board(
-        img,
-        &scratch.window,
-        cols,
-        rows,
-        params.min_edge_contrast,
-        &mut scratch.cells,
-        out,
-    )
+    false
 }
 
 /// Checks that adjacent cells alternate and picks OpenCV's order among the grid's flips:

@@ -548,7 +548,9 @@ impl ChessboardDetector {
     /// board is found.
     ///
     /// # Errors
-    /// [`ChessboardError::InvalidPattern`], [`ChessboardError::NotGrey`].
+    /// [`ChessboardError::InvalidPattern`], [`ChessboardError::NotGrey`], and
+    /// [`ChessboardError::ImageTooSmall`] for [`Refiner::CornerSubPix`] on an image smaller than
+    /// its window (`2 win + 5`, OpenCV's assertion).
     pub fn find(
         &mut self,
         image: &ImageView<'_, u8>,
@@ -579,6 +581,9 @@ impl ChessboardDetector {
             });
         }
         let (w, h) = (image.width() as usize, image.height() as usize);
+        if let Refiner::CornerSubPix(s) = &self.config.refiner {
+            check_subpix_size(w, h, s)?;
+        }
         self.gray.clear();
         for row in image.rows() {
             self.gray.extend_from_slice(row);
@@ -639,19 +644,17 @@ impl ChessboardDetector {
                 }
             }
             Refiner::CornerSubPix(s) => {
-                if check_subpix_size(w, h, s).is_ok() {
-                    let params = s.params();
-                    subpix::mask_into(&params, &mut self.mask);
-                    for p in corners.iter_mut() {
-                        let q = subpix::refine(
-                            &gray,
-                            &self.mask,
-                            &params,
-                            [p.x as f32, p.y as f32],
-                            &mut self.patch,
-                        );
-                        *p = Point2::new(f64::from(q[0]), f64::from(q[1]));
-                    }
+                let params = s.params();
+                subpix::mask_into(&params, &mut self.mask);
+                for p in corners.iter_mut() {
+                    let q = subpix::refine(
+                        &gray,
+                        &self.mask,
+                        &params,
+                        [p.x as f32, p.y as f32],
+                        &mut self.patch,
+                    );
+                    *p = Point2::new(f64::from(q[0]), f64::from(q[1]));
                 }
             }
             Refiner::None => {}
@@ -789,6 +792,91 @@ mod tests {
         assert!(bad.validate().is_err());
         assert!(PatternSize { cols: 2, rows: 6 }.validate().is_err());
         assert!(PatternSize { cols: 9, rows: 6 }.validate().is_ok());
+    }
+
+    /// Random images (noise, stripes, scaled-up checkers of random size and phase), random
+    /// patterns and random corner positions: every call answers.
+    #[test]
+    fn random_inputs_never_panic() {
+        let mut s = 0x9e37_79b9u32;
+        let mut rnd = move || {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s
+        };
+        let configs = [
+            ChessboardConfig::default(),
+            ChessboardConfig {
+                ring_radius_px: 3,
+                nms_radius_px: 1,
+                min_response: 0.0,
+                refiner: Refiner::CornerSubPix(SubPixConfig {
+                    win: [2, 2],
+                    ..Default::default()
+                }),
+                ..Default::default()
+            },
+        ];
+        for round in 0..400 {
+            let (w, h) = (1 + rnd() % 90, 1 + rnd() % 70);
+            let kind = rnd() % 3;
+            let cell = 2 + rnd() % 9;
+            let (ox, oy) = (rnd() % cell, rnd() % cell);
+            let data: Vec<u8> = (0..w * h)
+                .map(|i| {
+                    let (x, y) = (i % w + ox, i / w + oy);
+                    match kind {
+                        0 => (rnd() >> 24) as u8,
+                        1 => {
+                            if x % cell < cell / 2 {
+                                20
+                            } else {
+                                230
+                            }
+                        }
+                        _ => {
+                            if (x / cell + y / cell) % 2 == 0 {
+                                15
+                            } else {
+                                240
+                            }
+                        }
+                    }
+                })
+                .collect();
+            let img = Image::from_vec(w, h, 1, data).unwrap();
+            let pattern = PatternSize {
+                cols: 3 + rnd() % 6,
+                rows: 3 + rnd() % 6,
+            };
+            let cfg = &configs[round % 2];
+            match find_corners(&img, pattern, cfg) {
+                Ok(Some(c)) => assert_eq!(c.len(), pattern.count()),
+                Ok(None) | Err(ChessboardError::ImageTooSmall { .. }) => {}
+                Err(e) => panic!("{e}"),
+            }
+            let mut pts: Vec<Point2<f64>> = (0..8)
+                .map(|_| {
+                    let f = |v: u32| match v % 5 {
+                        0 => f64::NAN,
+                        1 => -1e9,
+                        2 => 1e300,
+                        _ => f64::from(v % 100) - 5.0,
+                    };
+                    Point2::new(f(rnd()), f(rnd()))
+                })
+                .collect();
+            let _ = refine_saddle(&img, &mut pts, &SaddleConfig::default()).unwrap();
+            let _ = corner_sub_pix(
+                &img,
+                &mut pts,
+                &SubPixConfig {
+                    win: [1, 1],
+                    ..Default::default()
+                },
+            );
+        }
     }
 
     #[test]

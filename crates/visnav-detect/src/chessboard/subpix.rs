@@ -52,6 +52,14 @@ pub(super) fn mask_into(params: &SubPixParams, m: &mut Vec<f32>) {
 /// weight floored at 1e-4 and the left tap carried as `t (1 - a) / a`), so that the iteration
 /// stops where OpenCV's does; at the border, plain bilinear taps on clamped pixels.
 fn rect_sub_pix(img: &Gray<'_>, c: [f32; 2], pw: usize, ph: usize, patch: &mut Vec<f32>) {
+    // A non-finite or absurd estimate reads the replicated border, not an overflow.
+    let c = c.map(|v| {
+        if v.is_finite() {
+            v.clamp(-1.0e6, 1.0e6)
+        } else {
+            0.0
+        }
+    });
     let ox = c[0] - (pw as f32 - 1.0) * 0.5;
     let oy = c[1] - (ph as f32 - 1.0) * 0.5;
     let (fx, fy) = (ox.floor(), oy.floor());
