@@ -33,6 +33,11 @@ blurred, with an illumination ramp; `chessboard_subpix_parity.png`, made here, n
 starting points a seeded 0.5 to 1.5 px from the true corners, and cornerSubPix's results for
 three windows and zero zones.
 
+`orders` checks the corner order on other pattern parities (OpenCV's order depends on them:
+even x even, odd x odd, even x odd, square): synthetic boards with a white margin, rotated in
+the image by 30, 150 and 250 deg with a mild perspective (`chessboard_order_COLSxROWS_DEG.png`,
+made here), and findChessboardCorners' corners.
+
 Deterministic: no randomness; a rerun with the same OpenCV writes the same file.
 """
 
@@ -95,6 +100,46 @@ def parity_image():
     uv = np.float64([[64 * (i + 1) - 0.5, 64 * (j + 1) - 0.5] for j in range(6) for i in range(9)])
     pts = cv2.perspectiveTransform(uv.reshape(-1, 1, 2), hom).reshape(-1, 2)
     return img, pts
+
+
+def order_image(cols, rows, angle_deg, w=256, h=192, ss=4, tex_sq=32):
+    """A board of (cols + 1) x (rows + 1) squares, top-left dark, one square of white margin,
+    turned by `angle_deg` in the image with a mild perspective, drawn at 4x and area-averaged."""
+    sx, sy = cols + 3, rows + 3
+    tex = np.full((sy * tex_sq, sx * tex_sq), 235, np.uint8)
+    for j in range(rows + 1):
+        for i in range(cols + 1):
+            if (i + j) % 2 == 0:
+                tex[(j + 1) * tex_sq:(j + 2) * tex_sq, (i + 1) * tex_sq:(i + 2) * tex_sq] = 20
+    bw, bh = sx * tex_sq, sy * tex_sq
+    scale = 0.8 * min(w, h) / max(bw, bh)
+    a = np.deg2rad(angle_deg)
+    rot = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+    src = np.float32([[0, 0], [bw, 0], [bw, bh], [0, bh]])
+    centre = np.array([bw / 2, bh / 2])
+    dst = np.float32([rot @ ((q - centre) * scale) + [w / 2, h / 2] for q in src])
+    dst[1] += [6, -4]
+    dst[2] += [-5, 3]
+    hom = cv2.getPerspectiveTransform(src, dst)
+    up = np.array([[ss, 0, (ss - 1) / 2], [0, ss, (ss - 1) / 2], [0, 0, 1]])
+    big = cv2.warpPerspective(tex, up @ hom, (w * ss, h * ss), flags=cv2.INTER_LINEAR,
+                              borderValue=120)
+    img = cv2.resize(big.astype(np.float32), (w, h), interpolation=cv2.INTER_AREA)
+    img = cv2.GaussianBlur(img, (0, 0), 0.7)
+    return np.clip(np.round(img), 0, 255).astype(np.uint8)
+
+
+def orders():
+    cases = []
+    for cols, rows in [(8, 6), (7, 5), (8, 5), (6, 6), (9, 6)]:
+        for angle in (30, 150, 250):
+            img = order_image(cols, rows, angle)
+            name = f"chessboard_order_{cols}x{rows}_{angle}.png"
+            cv2.imwrite(os.path.join(os.path.dirname(OUT), name), img)
+            found, corners = cv2.findChessboardCorners(img, (cols, rows), FLAGS)
+            cases.append({"image": name, "pattern": [cols, rows], "angle_deg": angle,
+                          "found": bool(found), "corners": as_list(corners) if found else None})
+    return cases
 
 
 def subpix_parity():
@@ -200,6 +245,7 @@ def main():
         rec["sb"] = as_list(sb) if sb_found else None
         out["images"].append(rec)
     out["subpix_parity"] = subpix_parity()
+    out["orders"] = orders()
     with open(OUT, "w") as f:
         json.dump(out, f, indent=1)
         f.write("\n")

@@ -322,3 +322,42 @@ fn corner_sub_pix_matches_opencv_on_a_lossless_image() {
         assert!(max < 1e-4, "win {win:?}: {max} px");
     }
 }
+
+/// OpenCV's order on other pattern parities (synthetic boards of the golden file, turned by 30,
+/// 150 and 250 deg): even x even (8x6), odd x odd (7x5), even x odd (8x5), square (6x6) and
+/// 9x6 again.
+#[test]
+fn order_matches_opencv_on_other_patterns() {
+    let text = std::fs::read_to_string(GOLDEN).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let cases = v["orders"].as_array().unwrap();
+    assert_eq!(cases.len(), 15);
+    let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
+    let mut agree = Vec::new();
+    for c in cases {
+        let name = c["image"].as_str().unwrap();
+        let pattern = PatternSize {
+            cols: c["pattern"][0].as_u64().unwrap() as u32,
+            rows: c["pattern"][1].as_u64().unwrap() as u32,
+        };
+        let img = load_gray_u8(format!(
+            "{}/tests/golden/{name}",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
+        let cv = points(&c["corners"]).expect("OpenCV finds every synthetic board");
+        let ours = det
+            .find(&img.view(), pattern)
+            .unwrap()
+            .unwrap_or_else(|| panic!("{name}: not found"));
+        let same = ours.iter().enumerate().all(|(k, p)| nearest(&cv, p) == k);
+        let (rms, max) = rms_max(&ours, &cv);
+        eprintln!("{name}: same order {same}, vs OpenCV RMS {rms:.3} max {max:.3} px");
+        agree.push((name, same));
+    }
+    let differ: Vec<_> = agree.iter().filter(|a| !a.1).map(|a| a.0).collect();
+    assert!(
+        differ.is_empty(),
+        "order differs from OpenCV's on {differ:?}"
+    );
+}

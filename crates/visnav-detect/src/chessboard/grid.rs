@@ -460,7 +460,8 @@ fn select_window(
 /// Checks that adjacent cells alternate and picks OpenCV's order among the grid's flips:
 /// `(p[cols-1] - p[0]) x (p[cols] - p[cols-1]) > 0` (rows run clockwise to the next row in image
 /// coordinates, y down), then the first corner's cell dark (the corner of a black corner
-/// square, as OpenCV starts from a corner quad), then the first row above the last.
+/// square, as OpenCV starts from a corner quad), then the first row above the last, then (square
+/// patterns, which may also be transposed) the topmost first corner.
 fn order_board(
     img: &Gray<'_>,
     g: &[[f32; 2]],
@@ -510,37 +511,50 @@ fn order_board(
             }
         }
     }
-    let mut best: Option<(bool, bool, [bool; 2])> = None;
-    for flip in [[false, false], [false, true], [true, false], [true, true]] {
-        let q = |r: usize, c: usize| {
-            p(
-                if flip[0] { rows - 1 - r } else { r },
-                if flip[1] { cols - 1 - c } else { c },
-            )
-        };
-        let (p0, p1, p2) = (q(0, 0), q(0, cols - 1), q(1, 0));
-        if cross(sub(p1, p0), sub(p2, p1)) <= 0.0 {
-            continue;
+    // The candidate orders: a flip of the rows, of the columns, and for a square pattern a
+    // transposition. `src(r, c)` is the grid position of corner (r, c) of the order.
+    let src = |o: [bool; 3], r: usize, c: usize| {
+        let (r, c) = if o[2] { (c, r) } else { (r, c) };
+        (
+            if o[0] { rows - 1 - r } else { r },
+            if o[1] { cols - 1 - c } else { c },
+        )
+    };
+    let mut best: Option<((bool, bool, f32), [bool; 3])> = None;
+    for t in [false, true] {
+        if t && cols != rows {
+            break;
         }
-        let first_dark = dark(
-            if flip[0] { ch - 1 } else { 0 },
-            if flip[1] { cw - 1 } else { 0 },
-        );
-        let top_first = q(rows - 1, 0)[1] >= p0[1];
-        let key = (first_dark, top_first, flip);
-        if best.is_none_or(|b| (key.0, key.1) > (b.0, b.1)) {
-            best = Some(key);
+        for f in [[false, false], [false, true], [true, false], [true, true]] {
+            let o = [f[0], f[1], t];
+            let q = |r: usize, c: usize| {
+                let (gr, gc) = src(o, r, c);
+                p(gr, gc)
+            };
+            let (p0, p1, p2) = (q(0, 0), q(0, cols - 1), q(1, 0));
+            if cross(sub(p1, p0), sub(p2, p1)) <= 0.0 {
+                continue;
+            }
+            // The cell between corners (0, 0) and (1, 1) of the order, in grid cells.
+            let (a, b) = (src(o, 0, 0), src(o, 1, 1));
+            let first_dark = dark(a.0.min(b.0), a.1.min(b.1));
+            let top_first = q(rows - 1, 0)[1] >= p0[1];
+            // Square patterns only: OpenCV 5.1 then starts at the topmost of the remaining first
+            // corners (on the three 6x6 boards of the golden file; its choice there comes from
+            // its quad traversal, so this matches it rather than derives it).
+            let key = (first_dark, top_first, -p0[1]);
+            if best.is_none_or(|(k, _)| key > k) {
+                best = Some((key, o));
+            }
         }
     }
-    let Some((_, _, flip)) = best else {
+    let Some((_, o)) = best else {
         return false;
     };
     for r in 0..rows {
         for c in 0..cols {
-            out.push(p(
-                if flip[0] { rows - 1 - r } else { r },
-                if flip[1] { cols - 1 - c } else { c },
-            ));
+            let (gr, gc) = src(o, r, c);
+            out.push(p(gr, gc));
         }
     }
     true

@@ -47,11 +47,14 @@
 //!    `min_edge_contrast` from its four neighbours, which rejects a grid grown on anything but a
 //!    chessboard.
 //! 6. **Order** (OpenCV's rule, checked against its corners on all 28 real photos of
-//!    `tests/chessboard_realdata.rs`): of the four row-major orders with `cols` corners per row,
-//!    the two with `(p[cols-1] - p[0]) x (p[cols] - p[cols-1]) > 0` (image coordinates, y down),
-//!    then the one whose first corner touches a dark cell (OpenCV starts from a black corner
-//!    square; for 9x6 this decides), then the one whose first row is above its last (OpenCV's
-//!    rule for even x even patterns, whose four corner squares are all black).
+//!    `tests/chessboard_realdata.rs` and on synthetic 8x6, 7x5, 8x5, 6x6 and 9x6 boards turned
+//!    three ways): of the row-major orders with `cols` corners per row, those with
+//!    `(p[cols-1] - p[0]) x (p[cols] - p[cols-1]) > 0` (image coordinates, y down), then the
+//!    one whose first corner touches a dark cell (OpenCV starts from a black corner square; for
+//!    9x6 and 8x5 this decides), then the one whose first row is above its last (OpenCV's rule
+//!    for even x even patterns, whose four corner squares are all black; it also decides odd x
+//!    odd ones), then, for a square pattern (which may also be transposed), the one whose first
+//!    corner is topmost (what OpenCV 5.1 gives on the 6x6 boards, not a rule it states).
 //! 7. **Refinement** ([`Refiner`]): [`Refiner::Saddle`] by default, whose fixed point is the
 //!    corner's centre of symmetry and so has no bias under tilt (derived in the
 //!    [`saddle`](self) module); [`Refiner::CornerSubPix`] is OpenCV's, for parity.
