@@ -65,8 +65,29 @@ fn bench(c: &mut Criterion) {
         });
     }
     let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
+    let mut corners = Vec::new();
     g.bench_function("find_left01", |b| {
-        b.iter(|| black_box(det.find(black_box(&photos[0].view()), PATTERN).unwrap()))
+        b.iter(|| {
+            black_box(
+                det.find_into(black_box(&photos[0].view()), PATTERN, &mut corners)
+                    .unwrap(),
+            )
+        })
+    });
+    // No board: the simulator's lander terrain (480x640, textured regolith), the worst case
+    // for candidates.
+    let (_, terrain, _) = visnav_sim::lander::scenario_ground_pair(7).unwrap();
+    assert!(
+        !det.find_into(&terrain.view(), PATTERN, &mut corners)
+            .unwrap()
+    );
+    g.bench_function("no_board_terrain", |b| {
+        b.iter(|| {
+            black_box(
+                det.find_into(black_box(&terrain.view()), PATTERN, &mut corners)
+                    .unwrap(),
+            )
+        })
     });
     g.finish();
 }

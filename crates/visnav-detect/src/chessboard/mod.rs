@@ -77,10 +77,12 @@
 //!   0.026 px with a 5 px half-window and 1.7 px with 11 px, which reaches other corners on small
 //!   or steep boards. A contrast of 0.4 to 0.5 is still found (0.066 px RMS); a 75 deg tilt is
 //!   not.
-//! - **Speed** (`benches/chessboard.rs`, one core, release): the 28 photos in 50 to 58 ms with
-//!   the saddle refiner (45 to 60 ms unrefined), against 136 to 176 ms for OpenCV 5.1's
-//!   `findChessboardCorners` + `cornerSubPix` on one thread in the same runs
-//!   (`gen_chessboard.py --time`; the spread is the machine's load).
+//! - **Speed** (one core, release, the 28 photos): 59 ms of CPU time with the saddle refiner
+//!   (56 ms unrefined, 75 ms with `CornerSubPix`), against 166 ms for OpenCV 5.1's
+//!   `findChessboardCorners` + `cornerSubPix` on one thread, both timed by process CPU time in
+//!   the same session (wall times on the loaded two-core machine: 50 to 70 ms against 136 to
+//!   250 ms; `benches/chessboard.rs`, `gen_chessboard.py --time`). An image with no board (the
+//!   simulator's terrain) takes about 1.2 ms.
 //!
 //! # Limits
 //! - The whole `cols x rows` grid must be seen: a board cut by the image edge, or one whose
