@@ -33,6 +33,10 @@ blurred, with an illumination ramp; `chessboard_subpix_parity.png`, made here, n
 starting points a seeded 0.5 to 1.5 px from the true corners, and cornerSubPix's results for
 three windows and zero zones.
 
+`rotated` holds findChessboardCorners' corners on eight of the photos turned by 90, 180 and
+270 deg (np.rot90, k = 1, 2, 3: lossless, so the Rust test turns the pixels the same way): the
+order is the board's own, whatever the view.
+
 `orders` checks the corner order on other pattern parities (OpenCV's order depends on them:
 even x even, odd x odd, even x odd, square): synthetic boards with a white margin, rotated in
 the image by 30, 150 and 250 deg with a mild perspective (`chessboard_order_COLSxROWS_DEG.png`,
@@ -58,6 +62,7 @@ PATTERN = (9, 6)
 FLAGS = cv2.CALIB_CB_ADAPTIVE_THRESH | cv2.CALIB_CB_NORMALIZE_IMAGE
 CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 30, 0.01)
 FILES = [f"{side}{i:02d}.jpg" for side in ("left", "right") for i in range(1, 15)]
+ROTATED = [f"{side}{i:02d}.jpg" for side in ("left", "right") for i in range(1, 5)]
 
 
 def as_list(corners):
@@ -244,6 +249,14 @@ def main():
         rec["sb_found"] = bool(sb_found)
         rec["sb"] = as_list(sb) if sb_found else None
         out["images"].append(rec)
+    out["rotated"] = []
+    for name in ROTATED:
+        img = load(name)
+        for k in (1, 2, 3):
+            rot = np.ascontiguousarray(np.rot90(img, k))
+            found, corners = cv2.findChessboardCorners(rot, PATTERN, FLAGS)
+            out["rotated"].append({"file": name, "rot90": k, "found": bool(found),
+                                   "corners": as_list(corners) if found else None})
     out["subpix_parity"] = subpix_parity()
     out["orders"] = orders()
     with open(OUT, "w") as f:

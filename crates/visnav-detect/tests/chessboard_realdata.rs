@@ -361,3 +361,50 @@ fn order_matches_opencv_on_other_patterns() {
         "order differs from OpenCV's on {differ:?}"
     );
 }
+
+/// `img` turned by 90 deg counterclockwise `k` times, as `np.rot90(img, k)`.
+fn rot90(img: &Image<u8>, k: u64) -> Image<u8> {
+    let mut cur = img.clone();
+    for _ in 0..k % 4 {
+        let (w, h) = (cur.width() as usize, cur.height() as usize);
+        let src = cur.as_slice();
+        // out[y'][x'] = src[x'][w - 1 - y'], out is h wide and w high.
+        let data: Vec<u8> = (0..w * h)
+            .map(|i| {
+                let (x2, y2) = (i % h, i / h);
+                src[x2 * w + (w - 1 - y2)]
+            })
+            .collect();
+        cur = Image::from_vec(h as u32, w as u32, 1, data).unwrap();
+    }
+    cur
+}
+
+/// The photos turned by 90, 180 and 270 deg: OpenCV's order is the board's own (its first
+/// corner is the same physical corner in every view), and so is ours.
+#[test]
+fn order_matches_opencv_on_turned_photos() {
+    let text = std::fs::read_to_string(GOLDEN).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let cases = v["rotated"].as_array().unwrap();
+    assert_eq!(cases.len(), 24);
+    let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
+    let mut worst: f64 = 0.0;
+    for c in cases {
+        let file = c["file"].as_str().unwrap();
+        let k = c["rot90"].as_u64().unwrap();
+        let cv = points(&c["corners"]).expect("OpenCV finds every turned board");
+        let img = rot90(&load(file), k);
+        let ours = det
+            .find(&img.view(), PATTERN)
+            .unwrap()
+            .unwrap_or_else(|| panic!("{file} turned {k}x90 deg: not found"));
+        for (i, p) in ours.iter().enumerate() {
+            assert_eq!(nearest(&cv, p), i, "{file} turned {k}x90 deg: corner {i}");
+        }
+        worst = worst.max(rms_max(&ours, &cv).1);
+    }
+    eprintln!(
+        "24 turned photos: OpenCV's order; largest distance to its (unrefined) corners {worst:.2} px"
+    );
+}
