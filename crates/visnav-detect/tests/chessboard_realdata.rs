@@ -408,3 +408,56 @@ fn order_matches_opencv_on_turned_photos() {
         "24 turned photos: OpenCV's order; largest distance to its (unrefined) corners {worst:.2} px"
     );
 }
+
+/// `img` averaged over 2x2 blocks (rounded): pixel `(x, y)` of the result covers full-size
+/// pixels `2x, 2x + 1` by `2y, 2y + 1`, so its centre is full-size `(2x + 0.5, 2y + 0.5)`.
+fn half_size(img: &Image<u8>) -> Image<u8> {
+    let (w, h) = (img.width() as usize / 2, img.height() as usize / 2);
+    let (s, fw) = (img.as_slice(), img.width() as usize);
+    let data = (0..w * h)
+        .map(|k| {
+            let (x, y) = (2 * (k % w), 2 * (k / w));
+            let sum: u32 = [
+                s[y * fw + x],
+                s[y * fw + x + 1],
+                s[(y + 1) * fw + x],
+                s[(y + 1) * fw + x + 1],
+            ]
+            .iter()
+            .map(|&v| u32::from(v))
+            .sum();
+            ((sum + 2) / 4) as u8
+        })
+        .collect();
+    Image::from_vec(w as u32, h as u32, 1, data).unwrap()
+}
+
+/// The photos at half size (320x240, squares of 12 to 18 px): every board is still found, and
+/// its saddle corners, scaled back, land on the full-size ones (a check of the refiner that
+/// needs no reference detector: its error at either scale shows up here).
+#[test]
+fn half_size_photos_give_the_same_corners() {
+    let golden = golden();
+    let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
+    let mut all = Stats::new();
+    for g in &golden {
+        let img = load(&g.file);
+        let full = det.find(&img.view(), PATTERN).unwrap().unwrap();
+        let half = det
+            .find(&half_size(&img).view(), PATTERN)
+            .unwrap()
+            .unwrap_or_else(|| panic!("{}: not found at half size", g.file));
+        let scaled: Vec<Point2<f64>> = half
+            .iter()
+            .map(|p| Point2::new(2.0 * p.x + 0.5, 2.0 * p.y + 0.5))
+            .collect();
+        all.add(&scaled, &full);
+    }
+    eprintln!(
+        "half-size photos: 28 of 28 found; scaled back, RMS {:.3} px, max {:.3} px from the full-size corners",
+        all.rms(),
+        all.max
+    );
+    // Measured 0.072 / 0.426 px (full-size pixels).
+    assert!(all.rms() < 0.09 && all.max < 0.5);
+}

@@ -69,7 +69,9 @@
 //!   drifts up to 6 px on the outer corners of the smaller boards), 0.249 / 0.249 px from
 //!   `findChessboardCornersSB` (which finds 24 of 28) and, on the 10 views every detector
 //!   finds, 0.213 / 0.222 px from the `calib-targets` crate (0.15.5; it returns 55 corners on
-//!   two photos) against our 0.164 / 0.165.
+//!   two photos) against our 0.164 / 0.165. At half size (320x240, squares of 12 to 18 px)
+//!   all 28 are found, and the corners scaled back lie 0.072 px RMS from the full-size ones.
+//!   Turned by 90, 180 and 270 deg, eight photos keep OpenCV's order.
 //! - **Simulator renders with exact truth** (`tests/chessboard_sim.rs`, noisy sensor, 13
 //!   cases: roll 90 and 180 deg, tilt 60 and 70 deg, yaw 60 deg, contrast 0.3 to 0.6, no border
 //!   on a dark ground, the border covered, 8 to 60 px squares, 2 px defocus): 0.012 px RMS,
