@@ -1,8 +1,9 @@
 //! From x-corner candidates to the board's grid: neighbours that share a chessboard edge, a
-//! grid grown from a seed by consistent step vectors, the `cols x rows` window, and OpenCV's
-//! corner order.
+//! grid grown from a seed by consistent step vectors, and the `cols x rows` window (ordered by
+//! the `order` module).
 
 use super::gray::Gray;
+use super::order;
 use std::collections::{HashMap, VecDeque};
 
 /// A candidate x-corner (pixel centres at integers).
@@ -273,20 +274,6 @@ fn grow(cands: &[Candidate], seed: usize, params: &GridParams, scratch: &mut Gri
     true
 }
 
-/// Mean grey level of the cell spanned by four corners: its centre and the four points halfway
-/// from the centre to each corner.
-fn cell_value(img: &Gray<'_>, q: [[f32; 2]; 4]) -> f32 {
-    let c = [
-        (q[0][0] + q[1][0] + q[2][0] + q[3][0]) / 4.0,
-        (q[0][1] + q[1][1] + q[2][1] + q[3][1]) / 4.0,
-    ];
-    let mut s = img.bilinear(c[0], c[1]);
-    for p in q {
-        s += img.bilinear(0.5 * (c[0] + p[0]), 0.5 * (c[1] + p[1]));
-    }
-    s / 5.0
-}
-
 /// Finds a complete `cols x rows` grid of candidates and writes its corners to `out` in
 /// OpenCV's order; false (and `out` empty) when no seed grows one.
 pub(super) fn find_board(
@@ -345,34 +332,22 @@ pub(super) fn find_board(
     false
 }
 
-/// The complete `cols x rows` window of the labelled component with the highest summed
-/// response, checked (adjacent cells alternate dark and light) and ordered.
-fn select_window(
-    img: &Gray<'_>,
-    cands: &[Candidate],
-    cols: usize,
-    rows: usize,
-    params: &GridParams,
-    scratch: &mut GridScratch,
-    out: &mut Vec<[f32; 2]>,
-) -> bool {
+/// Lays the labelled component out as a dense grid in `scratch.dense`; its size `(gw, gh)`, or
+/// `None` for an empty or implausibly sparse component.
+fn densify(cands: &[Candidate], scratch: &mut GridScratch) -> Option<(usize, usize, i32, i32)> {
     let labels = || {
         scratch
             .members
             .iter()
             .filter_map(|&m| scratch.label[m as usize])
     };
-    let (Some(i0), Some(i1), Some(j0), Some(j1)) = (
-        labels().map(|l| l.0).min(),
-        labels().map(|l| l.0).max(),
-        labels().map(|l| l.1).min(),
-        labels().map(|l| l.1).max(),
-    ) else {
-        return false;
-    };
+    let i0 = labels().map(|l| l.0).min()?;
+    let i1 = labels().map(|l| l.0).max()?;
+    let j0 = labels().map(|l| l.1).min()?;
+    let j1 = labels().map(|l| l.1).max()?;
     let (gw, gh) = ((i1 - i0 + 1) as usize, (j1 - j0 + 1) as usize);
     if gw.saturating_mul(gh) > 16 * cands.len().max(64) {
-        return false;
+        return None;
     }
     scratch.dense.clear();
     scratch.dense.resize(gw * gh, None);
@@ -381,12 +356,21 @@ fn select_window(
             scratch.dense[(j - j0) as usize * gw + (i - i0) as usize] = Some(m);
         }
     }
+    Some((gw, gh, i0, j0))
+}
+
+/// Every complete `cols x rows` window of the dense grid (rows of the pattern along i, or
+/// along j when transposed) with its summed response into `scratch.windows`, strongest first.
+fn complete_windows(
+    cands: &[Candidate],
+    cols: usize,
+    rows: usize,
+    gw: usize,
+    gh: usize,
+    scratch: &mut GridScratch,
+) {
     let dense = &scratch.dense;
     let at = |i: usize, j: usize| dense.get(j * gw + i).copied().flatten();
-    // Every complete window (rows of the pattern along i, or along j when transposed) with its
-    // summed response. The grown grid is often larger than the pattern (on the real photos, up
-    // to nine extra corners: T-junctions where the squares meet the white margin, which pass
-    // the edge test), so the strongest window that passes the cell check is taken.
     scratch.windows.clear();
     for transposed in [false, true] {
         let (wi, wj) = if transposed {
@@ -416,11 +400,33 @@ fn select_window(
                 });
             }
         }
+        // A square pattern's transposed windows are the same windows; the order may transpose.
         if cols == rows {
             break;
         }
     }
     scratch.windows.sort_by(|a, b| b.score.total_cmp(&a.score));
+}
+
+/// The strongest complete `cols x rows` window of the labelled component that passes the cell
+/// check, ordered as OpenCV orders it, into `out`. The grown grid is often larger than the
+/// pattern (on the real photos, up to nine extra corners: T-junctions where the squares meet
+/// the white margin, which pass the edge test), hence the choice by summed response.
+fn select_window(
+    img: &Gray<'_>,
+    cands: &[Candidate],
+    cols: usize,
+    rows: usize,
+    params: &GridParams,
+    scratch: &mut GridScratch,
+    out: &mut Vec<[f32; 2]>,
+) -> bool {
+    let Some((gw, gh, _, _)) = densify(cands, scratch) else {
+        return false;
+    };
+    complete_windows(cands, cols, rows, gw, gh, scratch);
+    let dense = &scratch.dense;
+    let at = |i: usize, j: usize| dense.get(j * gw + i).copied().flatten();
     for wk in 0..scratch.windows.len().min(MAX_WINDOWS) {
         let Window {
             oi, oj, transposed, ..
@@ -441,7 +447,7 @@ fn select_window(
             }
         }
         if scratch.window.len() == cols * rows
-            && order_board(
+            && order::order_board(
                 img,
                 &scratch.window,
                 cols,
@@ -457,105 +463,40 @@ fn select_window(
     false
 }
 
-/// Checks that adjacent cells alternate and picks OpenCV's order among the grid's flips:
-/// `(p[cols-1] - p[0]) x (p[cols] - p[cols-1]) > 0` (rows run clockwise to the next row in image
-/// coordinates, y down), then the first corner's cell dark (the corner of a black corner
-/// square, as OpenCV starts from a corner quad), then the first row above the last, then (square
-/// patterns, which may also be transposed) the topmost first corner.
-fn order_board(
-    img: &Gray<'_>,
-    g: &[[f32; 2]],
-    cols: usize,
-    rows: usize,
-    min_contrast: f32,
-    cells: &mut Vec<f32>,
-    out: &mut Vec<[f32; 2]>,
-) -> bool {
-    out.clear();
-    if cols < 2 || rows < 2 || g.len() != cols * rows {
-        return false;
-    }
-    let (cw, ch) = (cols - 1, rows - 1);
-    let p = |r: usize, c: usize| g.get(r * cols + c).copied().unwrap_or([0.0; 2]);
-    cells.clear();
-    for r in 0..ch {
-        for c in 0..cw {
-            cells.push(cell_value(
-                img,
-                [p(r, c), p(r, c + 1), p(r + 1, c + 1), p(r + 1, c)],
-            ));
-        }
-    }
-    // Dark parity: the parity whose cells are darker on average.
-    let mut sums = [0.0f32; 2];
-    let mut counts = [0.0f32; 2];
-    for r in 0..ch {
-        for c in 0..cw {
-            sums[(r + c) % 2] += cells[r * cw + c];
-            counts[(r + c) % 2] += 1.0;
-        }
-    }
-    let dark_parity = usize::from(sums[1] * counts[0] < sums[0] * counts[1]);
-    let dark = |r: usize, c: usize| (r + c) % 2 == dark_parity;
-    for r in 0..ch {
-        for c in 0..cw {
-            let v = cells[r * cw + c];
-            for (rr, cc) in [(r + 1, c), (r, c + 1)] {
-                if rr < ch && cc < cw {
-                    let u = cells[rr * cw + cc];
-                    let step = if dark(r, c) { u - v } else { v - u };
-                    if step < min_contrast {
-                        return false;
-                    }
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edge_test_links_grid_neighbours_only() {
+        // 10 px squares from (20, 20), top-left dark; inner corners at 29.5 + 10 k.
+        let (w, h) = (100usize, 90usize);
+        let mut data = vec![200u8; w * h];
+        for y in 20..70 {
+            for x in 20..80 {
+                if ((x - 20) / 10 + (y - 20) / 10) % 2 == 0 {
+                    data[y * w + x] = 30;
                 }
             }
         }
+        let img = Gray {
+            data: &data,
+            width: w,
+            height: h,
+        };
+        let c = |i: f32, j: f32| [29.5 + 10.0 * i, 29.5 + 10.0 * j];
+        assert!(shares_edge(&img, c(1.0, 1.0), c(2.0, 1.0), 8.0), "right");
+        assert!(shares_edge(&img, c(1.0, 1.0), c(1.0, 2.0), 8.0), "down");
+        assert!(
+            !shares_edge(&img, c(1.0, 1.0), c(2.0, 2.0), 8.0),
+            "diagonal"
+        );
+        assert!(
+            !shares_edge(&img, c(0.0, 1.0), c(2.0, 1.0), 8.0),
+            "two steps"
+        );
+        assert!(!shares_edge(&img, c(1.0, 1.0), c(1.0, 1.0), 8.0), "itself");
+        // Contrast below the gate.
+        assert!(!shares_edge(&img, c(1.0, 1.0), c(2.0, 1.0), 200.0));
     }
-    // The candidate orders: a flip of the rows, of the columns, and for a square pattern a
-    // transposition. `src(r, c)` is the grid position of corner (r, c) of the order.
-    let src = |o: [bool; 3], r: usize, c: usize| {
-        let (r, c) = if o[2] { (c, r) } else { (r, c) };
-        (
-            if o[0] { rows - 1 - r } else { r },
-            if o[1] { cols - 1 - c } else { c },
-        )
-    };
-    let mut best: Option<((bool, bool, f32), [bool; 3])> = None;
-    for t in [false, true] {
-        if t && cols != rows {
-            break;
-        }
-        for f in [[false, false], [false, true], [true, false], [true, true]] {
-            let o = [f[0], f[1], t];
-            let q = |r: usize, c: usize| {
-                let (gr, gc) = src(o, r, c);
-                p(gr, gc)
-            };
-            let (p0, p1, p2) = (q(0, 0), q(0, cols - 1), q(1, 0));
-            if cross(sub(p1, p0), sub(p2, p1)) <= 0.0 {
-                continue;
-            }
-            // The cell between corners (0, 0) and (1, 1) of the order, in grid cells.
-            let (a, b) = (src(o, 0, 0), src(o, 1, 1));
-            let first_dark = dark(a.0.min(b.0), a.1.min(b.1));
-            let top_first = q(rows - 1, 0)[1] >= p0[1];
-            // Square patterns only: OpenCV 5.1 then starts at the topmost of the remaining first
-            // corners (on the three 6x6 boards of the golden file; its choice there comes from
-            // its quad traversal, so this matches it rather than derives it).
-            let key = (first_dark, top_first, -p0[1]);
-            if best.is_none_or(|(k, _)| key > k) {
-                best = Some((key, o));
-            }
-        }
-    }
-    let Some((_, o)) = best else {
-        return false;
-    };
-    for r in 0..rows {
-        for c in 0..cols {
-            let (gr, gc) = src(o, r, c);
-            out.push(p(gr, gc));
-        }
-    }
-    true
 }

@@ -135,6 +135,7 @@
 
 mod gray;
 mod grid;
+mod order;
 mod response;
 mod saddle;
 mod subpix;
@@ -641,32 +642,45 @@ impl ChessboardDetector {
                 .iter()
                 .map(|p| Point2::new(f64::from(p[0]), f64::from(p[1]))),
         );
-        match &c.refiner {
-            Refiner::Saddle(s) => {
-                let params = s.params();
-                for p in corners.iter_mut() {
-                    if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params, &mut self.weights) {
-                        *p = Point2::new(q[0], q[1]);
-                    }
-                }
-            }
-            Refiner::CornerSubPix(s) => {
-                let params = s.params();
-                subpix::mask_into(&params, &mut self.mask);
-                for p in corners.iter_mut() {
-                    let q = subpix::refine(
-                        &gray,
-                        &self.mask,
-                        &params,
-                        [p.x as f32, p.y as f32],
-                        &mut self.patch,
-                    );
-                    *p = Point2::new(f64::from(q[0]), f64::from(q[1]));
-                }
-            }
-            Refiner::None => {}
-        }
+        refine_all(
+            &c.refiner,
+            &gray,
+            corners,
+            &mut self.weights,
+            &mut self.mask,
+            &mut self.patch,
+        );
         Ok(true)
+    }
+}
+
+/// `corners` refined in place by `refiner` (the scratch buffers are the detector's).
+fn refine_all(
+    refiner: &Refiner,
+    gray: &Gray<'_>,
+    corners: &mut [Point2<f64>],
+    weights: &mut Vec<f64>,
+    mask: &mut Vec<f32>,
+    patch: &mut Vec<f32>,
+) {
+    match refiner {
+        Refiner::Saddle(s) => {
+            let params = s.params();
+            for p in corners.iter_mut() {
+                if let Some(q) = saddle::refine(gray, [p.x, p.y], &params, weights) {
+                    *p = Point2::new(q[0], q[1]);
+                }
+            }
+        }
+        Refiner::CornerSubPix(s) => {
+            let params = s.params();
+            subpix::mask_into(&params, mask);
+            for p in corners.iter_mut() {
+                let q = subpix::refine(gray, mask, &params, [p.x as f32, p.y as f32], patch);
+                *p = Point2::new(f64::from(q[0]), f64::from(q[1]));
+            }
+        }
+        Refiner::None => {}
     }
 }
 
