@@ -461,3 +461,71 @@ fn half_size_photos_give_the_same_corners() {
     // Measured 0.072 / 0.426 px (full-size pixels).
     assert!(all.rms() < 0.09 && all.max < 0.5);
 }
+
+/// Gaussian samples from a seeded xorshift (Box-Muller).
+struct Noise(u64);
+
+impl Noise {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        ((self.0 >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn gauss(&mut self) -> f64 {
+        let (u1, u2) = (self.uniform(), self.uniform());
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+}
+
+/// A degradation of a pixel: `(value, x / width, noise) -> value`.
+type Degrade<'a> = &'a dyn Fn(f64, f64, &mut Noise) -> f64;
+
+/// The photos darkened, noisier and unevenly lit: every board is still found (OpenCV 5.1 finds
+/// all 28 of each too), and the corners move by what the noise costs.
+#[test]
+fn degraded_photos_are_still_found() {
+    let golden = golden();
+    let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
+    let mut noise = Noise(0x2545_f491_4f6c_dd1d);
+    let variants: [(&str, Degrade<'_>); 5] = [
+        ("x0.15 (contrast ~30)", &|v, _, _| 0.15 * v),
+        ("noise sigma 12", &|v, _, n| v + 12.0 * n.gauss()),
+        ("noise sigma 20", &|v, _, n| v + 20.0 * n.gauss()),
+        ("x0.3 + noise 4", &|v, _, n| 0.3 * v + 4.0 * n.gauss()),
+        ("lit 0.25 to 1 across", &|v, x, _| v * (0.25 + 0.75 * x)),
+    ];
+    for (name, f) in variants {
+        let mut moved = Stats::new();
+        for g in &golden {
+            let img = load(&g.file);
+            let clean = det.find(&img.view(), PATTERN).unwrap().unwrap();
+            let w = img.width() as usize;
+            let data = img
+                .as_slice()
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| {
+                    let x = (k % w) as f64 / w as f64;
+                    f(f64::from(v), x, &mut noise).round().clamp(0.0, 255.0) as u8
+                })
+                .collect();
+            let bad = Image::from_vec(img.width(), img.height(), 1, data).unwrap();
+            let found = det
+                .find(&bad.view(), PATTERN)
+                .unwrap()
+                .unwrap_or_else(|| panic!("{} {name}: not found", g.file));
+            moved.add(&found, &clean);
+        }
+        eprintln!(
+            "{name:22}: 28 of 28 found; corners RMS {:.3} px, max {:.3} px from the clean photos'",
+            moved.rms(),
+            moved.max
+        );
+        assert!(
+            moved.max < 1.0,
+            "{name}: a corner moved {:.2} px",
+            moved.max
+        );
+    }
+}

@@ -142,26 +142,42 @@ fn link_neighbours(
             scratch.near.truncate(k);
         }
         scratch.near.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // One neighbour per direction (a cone of 25 deg): the nearest candidate in it that shares
+        // an edge with this one, unless a farther one that also does responds more than twice
+        // as strongly. On noisy images a noise saddle near the edge line (a few times weaker
+        // than a corner) can be nearer than the true neighbour; two corners of one board differ
+        // by far less, and a farther corner in the cone (two steps away on a skewed grid) can
+        // pass the edge test, so only a clearly stronger one takes the place.
         let mut chosen = [NONE; 4];
         let mut count = 0usize;
         for &(d2, j) in &scratch.near {
-            if count == 4 {
-                break;
-            }
             let Some(cj) = cands.get(j as usize) else {
                 continue;
             };
             let d = sub(cj.p, ci.p);
             let len = d2.sqrt();
-            let taken = chosen[..count].iter().any(|&c| {
+            let same_cone = chosen[..count].iter().position(|&c| {
                 cands.get(c as usize).is_some_and(|cc| {
                     let e = sub(cc.p, ci.p);
                     dot(e, d) > cos_same * norm(e) * len
                 })
             });
-            if !taken && shares_edge(img, ci.p, cj.p, params.min_edge_contrast) {
-                chosen[count] = j;
-                count += 1;
+            let stronger = |k: usize| {
+                cands
+                    .get(chosen[k] as usize)
+                    .is_some_and(|cc| cj.response > 2.0 * cc.response)
+            };
+            match same_cone {
+                Some(k)
+                    if stronger(k) && shares_edge(img, ci.p, cj.p, params.min_edge_contrast) =>
+                {
+                    chosen[k] = j;
+                }
+                None if count < 4 && shares_edge(img, ci.p, cj.p, params.min_edge_contrast) => {
+                    chosen[count] = j;
+                    count += 1;
+                }
+                _ => {}
             }
         }
         scratch.nbrs[i] = chosen;

@@ -22,14 +22,16 @@
 //! Schuster, "Automatic camera and range sensor calibration using a single shot", ICRA 2012)
 //! and OpenCV's own `findChessboardCornersSB` (Duda and Frese, BMVC 2018) do:
 //!
-//! 1. **Response** ([`response`](self) module): the ChESS detector (Bennett and Lasenby, "ChESS
-//!    -- Quick and robust detection of chess-board features", CVIU 118, 2014) on a ring of 16
-//!    samples, `R = SR - DR - 16 MR` (sum, difference and mean responses, derived there). It is
+//! 1. **Response** ([`response`](self) module): the ChESS detector (Bennett and Lasenby,
+//!    "ChESS -- Quick and robust detection of chess-board features", CVIU 118, 2014) on the
+//!    image smoothed by a 5x5 binomial ([`Prefilter`]; without it pixel noise fills the squares
+//!    with candidates), on a ring of 16 samples, `R = SR - DR - 16 MR` (sum, difference and mean responses, derived there). It is
 //!    near zero on edges, blobs and flat ground and about `8 x contrast` on an x-corner at any
 //!    rotation, in one pass of integer arithmetic; Geiger's correlation with oriented
 //!    prototypes at several scales costs many filters for the same decision.
 //! 2. **Candidates**: local maxima of `R` above [`ChessboardConfig::min_response`], at most
-//!    [`ChessboardConfig::max_candidates`], strongest first.
+//!    [`ChessboardConfig::max_candidates`], strongest first, kept where the saddle refiner's
+//!    quadratic fit around them is a saddle (one fit: a noise peak on an edge is not).
 //! 3. **Neighbours** ([`grid`](self) module): two candidates are grid neighbours when the
 //!    segment between them runs along one chessboard edge, tested directly: at 1/4, 1/2 and
 //!    3/4 of the segment, the points a fifth of its length to either side differ by at least
@@ -138,6 +140,7 @@ mod grid;
 mod order;
 mod response;
 mod saddle;
+mod smooth;
 mod subpix;
 
 use gray::Gray;
@@ -354,7 +357,8 @@ impl SubPixConfig {
 #[non_exhaustive]
 pub enum Refiner {
     /// The saddle point of a Gaussian-weighted quadratic fit (the default; unbiased, see the
-    /// module docs).
+    /// module docs). It also checks the board: where a corner's fit is not a saddle, the board
+    /// is rejected (`None`) rather than returned with a point that is not a corner.
     Saddle(SaddleConfig),
     /// OpenCV's `cornerSubPix`, for parity with OpenCV pipelines.
     CornerSubPix(SubPixConfig),
@@ -368,10 +372,24 @@ impl Default for Refiner {
     }
 }
 
-/// Detector settings. [`Default`] suits boards of 10 px squares and more in 320x240 to
+/// What the ChESS response reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Prefilter {
+    /// The image as given: the fastest, for clean images.
+    None,
+    /// The image smoothed by a 5x5 binomial (`[1 4 6 4 1] / 16` per axis, sigma 1 px; the
+    /// default): pixel noise otherwise fills the squares with candidates (see the `smooth`
+    /// module), and it costs about a tenth of the detection.
+    Binomial5,
+}
+
+/// Detector settings. [`Default`] suits boards of 8 px squares and more in 320x240 to
 /// 1920x1080 frames.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ChessboardConfig {
+    /// What the response reads. Default [`Prefilter::Binomial5`].
+    pub prefilter: Prefilter,
     /// Radius of the ChESS ring, pixels (3..=10). Default 5 (the paper's): squares from 8 px on
     /// a side (tested) to the whole image.
     pub ring_radius_px: u32,
@@ -395,7 +413,9 @@ pub struct ChessboardConfig {
     /// radians (0.1..=0.8). Default 0.6 (34 deg).
     pub max_step_angle: f64,
     /// Largest ratio of a step's length to the carried step's, and of its inverse (1.1..=4).
-    /// Default 1.8.
+    /// Default 1.8: the carried step comes from whole-pixel candidates, so on 8 px squares a
+    /// true step reads up to 10 / 6 of the previous one; a point far off the grid is caught by
+    /// the edge test and the saddle checks instead.
     pub max_step_ratio: f64,
     /// Seeds grown before giving up (1..=1000). Default 30.
     pub max_seeds: usize,
@@ -406,6 +426,7 @@ pub struct ChessboardConfig {
 impl Default for ChessboardConfig {
     fn default() -> Self {
         Self {
+            prefilter: Prefilter::Binomial5,
             ring_radius_px: 5,
             nms_radius_px: 3,
             min_response: 40.0,
@@ -515,6 +536,8 @@ pub struct ChessboardDetector {
     config: ChessboardConfig,
     ring: [(isize, isize); RING],
     gray: Vec<u8>,
+    smoothed: Vec<u8>,
+    smooth_rows: Vec<u16>,
     rows: Vec<i16>,
     response: Vec<i16>,
     peaks: Vec<Peak>,
@@ -534,6 +557,8 @@ impl ChessboardDetector {
             config,
             ring: response::ring_offsets(config.ring_radius_px),
             gray: Vec::new(),
+            smoothed: Vec::new(),
+            smooth_rows: Vec::new(),
             rows: Vec::new(),
             response: Vec::new(),
             peaks: Vec::new(),
@@ -605,8 +630,19 @@ impl ChessboardDetector {
             height: h,
         };
         let c = &self.config;
+        let smoothed = match c.prefilter {
+            Prefilter::Binomial5 => {
+                smooth::binomial5(&gray, &mut self.smooth_rows, &mut self.smoothed);
+                Gray {
+                    data: &self.smoothed,
+                    width: w,
+                    height: h,
+                }
+            }
+            Prefilter::None => gray,
+        };
         response::chess_response(
-            &gray,
+            &smoothed,
             &self.ring,
             c.ring_radius_px as usize,
             &mut self.rows,
@@ -621,11 +657,23 @@ impl ChessboardDetector {
             c.max_candidates.max(pattern.count()),
             &mut self.peaks,
         );
+        // Only saddles: a maximum of the response where the fit around it is not a saddle is
+        // a noise peak on an edge or in a square, which could otherwise take a corner's place
+        // in the grid.
+        let sigma = match &c.refiner {
+            Refiner::Saddle(s) => s.sigma_px,
+            _ => SaddleConfig::default().sigma_px,
+        };
         self.candidates.clear();
-        self.candidates.extend(self.peaks.iter().map(|p| Candidate {
-            p: [p.x as f32, p.y as f32],
-            response: p.response,
-        }));
+        for p in &self.peaks {
+            let q = [f64::from(p.x), f64::from(p.y)];
+            if saddle::is_saddle(&gray, q, sigma, &mut self.weights) {
+                self.candidates.push(Candidate {
+                    p: [p.x as f32, p.y as f32],
+                    response: p.response,
+                });
+            }
+        }
         if !grid::find_board(
             &gray,
             &self.candidates,
@@ -642,7 +690,7 @@ impl ChessboardDetector {
                 .iter()
                 .map(|p| Point2::new(f64::from(p[0]), f64::from(p[1]))),
         );
-        refine_all(
+        let ok = refine_all(
             &c.refiner,
             &gray,
             corners,
@@ -650,11 +698,17 @@ impl ChessboardDetector {
             &mut self.mask,
             &mut self.patch,
         );
-        Ok(true)
+        if !ok {
+            corners.clear();
+        }
+        Ok(ok)
     }
 }
 
-/// `corners` refined in place by `refiner` (the scratch buffers are the detector's).
+/// `corners` refined in place by `refiner` (the scratch buffers are the detector's); false
+/// when the saddle refiner finds no saddle at a corner (the grid took a point on an edge or in
+/// a square: the board is rejected rather than returned with it). A corner whose window leaves
+/// the image keeps its whole-pixel position.
 fn refine_all(
     refiner: &Refiner,
     gray: &Gray<'_>,
@@ -662,13 +716,15 @@ fn refine_all(
     weights: &mut Vec<f64>,
     mask: &mut Vec<f32>,
     patch: &mut Vec<f32>,
-) {
+) -> bool {
     match refiner {
         Refiner::Saddle(s) => {
             let params = s.params();
             for p in corners.iter_mut() {
-                if let Some(q) = saddle::refine(gray, [p.x, p.y], &params, weights) {
-                    *p = Point2::new(q[0], q[1]);
+                match saddle::refine(gray, [p.x, p.y], &params, weights) {
+                    saddle::Outcome::Saddle(q) => *p = Point2::new(q[0], q[1]),
+                    saddle::Outcome::NotSaddle => return false,
+                    saddle::Outcome::OutOfImage => {}
                 }
             }
         }
@@ -682,6 +738,7 @@ fn refine_all(
         }
         Refiner::None => {}
     }
+    true
 }
 
 /// The `pattern`'s inner corners in `image` (see [`ChessboardDetector::find`]); allocates a
@@ -766,7 +823,8 @@ pub fn refine_saddle(
     let mut weights = Vec::new();
     let mut refined = 0;
     for p in corners.iter_mut() {
-        if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params, &mut weights) {
+        if let saddle::Outcome::Saddle(q) = saddle::refine(&gray, [p.x, p.y], &params, &mut weights)
+        {
             *p = Point2::new(q[0], q[1]);
             refined += 1;
         }

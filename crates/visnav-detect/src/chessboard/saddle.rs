@@ -123,30 +123,69 @@ fn fit(
     Some(ata.cholesky()?.solve(&atb))
 }
 
-/// The saddle point near `p`, or `None` when the fit is not a saddle, leaves the image or moves
-/// further than `max_shift_px` from `p`. The window is the disc of whole pixels within
+/// What [`refine`] found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Outcome {
+    /// The saddle point.
+    Saddle([f64; 2]),
+    /// The fit is not a saddle (`det H >= 0`: a blob or an edge), or its saddle lies further
+    /// than `max_shift_px` from the start: there is no x-corner here.
+    NotSaddle,
+    /// The window left the image before the iteration settled: undecided.
+    OutOfImage,
+}
+
+/// Whether the fit centred on `p` itself is a saddle (`det H < 0`); true where the window
+/// leaves the image (undecided). One fit, no iteration: the cheap test that a candidate is an
+/// x-corner and not a noise peak on an edge or in a square.
+pub(super) fn is_saddle(
+    img: &Gray<'_>,
+    p: [f64; 2],
+    sigma_px: f64,
+    weights: &mut Vec<f64>,
+) -> bool {
+    let radius = (3.0 * sigma_px).ceil();
+    weights.clear();
+    weights.resize(2 * radius as usize + 2, 0.0);
+    match fit(img, p, radius, 1.0 / (2.0 * sigma_px * sigma_px), weights) {
+        Some(sol) => 4.0 * sol[0] * sol[2] - sol[1] * sol[1] < 0.0,
+        None => true,
+    }
+}
+
+/// The saddle point near `p` (see [`Outcome`]). The window is the disc of whole pixels within
 /// `3 sigma` of the estimate.
 pub(super) fn refine(
     img: &Gray<'_>,
     p: [f64; 2],
     params: &SaddleParams,
     weights: &mut Vec<f64>,
-) -> Option<[f64; 2]> {
+) -> Outcome {
     let sigma = params.sigma_px;
     let radius = (3.0 * sigma).ceil();
     let inv2s2 = 1.0 / (2.0 * sigma * sigma);
     weights.clear();
     weights.resize(2 * radius as usize + 2, 0.0);
+    let (w, h) = (img.width as f64, img.height as f64);
     let mut c = p;
     for _ in 0..params.max_iterations {
         if !(c[0].is_finite() && c[1].is_finite()) {
-            return None;
+            return Outcome::OutOfImage;
         }
-        let sol = fit(img, c, radius, inv2s2, weights)?;
+        if c[0] - radius < 0.0
+            || c[1] - radius < 0.0
+            || c[0] + radius > w - 1.0
+            || c[1] + radius > h - 1.0
+        {
+            return Outcome::OutOfImage;
+        }
+        let Some(sol) = fit(img, c, radius, inv2s2, weights) else {
+            return Outcome::NotSaddle;
+        };
         let (a, b, cc, d, e) = (sol[0], sol[1], sol[2], sol[3], sol[4]);
         let det = 4.0 * a * cc - b * b;
         if det.is_nan() || det >= 0.0 {
-            return None;
+            return Outcome::NotSaddle;
         }
         let dx = -(2.0 * cc * d - b * e) / det;
         let dy = -(2.0 * a * e - b * d) / det;
@@ -156,13 +195,13 @@ pub(super) fn refine(
         c = [c[0] + dx * scale, c[1] + dy * scale];
         let shift = (c[0] - p[0]).hypot(c[1] - p[1]);
         if shift.is_nan() || shift > params.max_shift_px {
-            return None;
+            return Outcome::NotSaddle;
         }
         if step < params.epsilon_px {
-            return Some(c);
+            return Outcome::Saddle(c);
         }
     }
-    Some(c)
+    Outcome::Saddle(c)
 }
 
 #[cfg(test)]
@@ -204,7 +243,11 @@ mod tests {
                 width: 41,
                 height: 41,
             };
-            let got = refine(&img, [c[0].round(), c[1].round()], &params, &mut Vec::new()).unwrap();
+            let Outcome::Saddle(got) =
+                refine(&img, [c[0].round(), c[1].round()], &params, &mut Vec::new())
+            else {
+                panic!("{c:?}: no saddle");
+            };
             let err = (got[0] - c[0]).hypot(got[1] - c[1]);
             assert!(err < 0.02, "{c:?} angles {t1} {t2}: {got:?}, error {err}");
         }
@@ -275,8 +318,14 @@ mod tests {
             epsilon_px: 1e-3,
             max_shift_px: 3.0,
         };
-        assert_eq!(refine(&img, [15.0, 15.0], &params, &mut Vec::new()), None);
+        assert_eq!(
+            refine(&img, [15.0, 15.0], &params, &mut Vec::new()),
+            Outcome::NotSaddle
+        );
         // Too near the border for the window.
-        assert_eq!(refine(&img, [2.0, 15.0], &params, &mut Vec::new()), None);
+        assert_eq!(
+            refine(&img, [2.0, 15.0], &params, &mut Vec::new()),
+            Outcome::OutOfImage
+        );
     }
 }
