@@ -81,12 +81,16 @@
 //!   0.026 px with a 5 px half-window and 1.7 px with 11 px, which reaches other corners on small
 //!   or steep boards. A contrast of 0.4 to 0.5 is still found (0.066 px RMS); a 75 deg tilt is
 //!   not.
-//! - **Speed** (one core, release, the 28 photos): 59 ms of CPU time with the saddle refiner
-//!   (56 ms unrefined, 75 ms with `CornerSubPix`), against 166 ms for OpenCV 5.1's
-//!   `findChessboardCorners` + `cornerSubPix` on one thread, both timed by process CPU time in
-//!   the same session (wall times on the loaded two-core machine: 50 to 70 ms against 136 to
-//!   250 ms; `benches/chessboard.rs`, `gen_chessboard.py --time`). An image with no board (the
-//!   simulator's terrain) takes about 1.2 ms.
+//! - **Degraded photos**: darkened to 0.15 (a contrast of about 30 grey levels), with
+//!   Gaussian noise of 12 or 20 grey levels, darkened to 0.3 with noise of 4, or lit from 0.25
+//!   to 1 across: 28 of 28 found in each case (as OpenCV), every corner within 0.46 px of the
+//!   clean photo's. Without the [`Prefilter`], noise of 12 leaves 1 of 28.
+//! - **Speed** (one core, release, the 28 photos): 54 to 59 ms of CPU time with the saddle
+//!   refiner (45 ms unrefined, 68 to 75 ms with `CornerSubPix`), against 166 to 187 ms for
+//!   OpenCV 5.1's `findChessboardCorners` + `cornerSubPix` on one thread, both timed by
+//!   process CPU time in the same sessions (wall times on the loaded two-core machine: 50 to
+//!   80 ms against 136 to 280 ms; `benches/chessboard.rs`, `gen_chessboard.py --time`). An
+//!   image with no board (the simulator's terrain) takes about 1.2 ms.
 //!
 //! # Limits
 //! - The whole `cols x rows` grid must be seen: a board cut by the image edge, or one whose
@@ -380,7 +384,7 @@ pub enum Prefilter {
     None,
     /// The image smoothed by a 5x5 binomial (`[1 4 6 4 1] / 16` per axis, sigma 1 px; the
     /// default): pixel noise otherwise fills the squares with candidates (see the `smooth`
-    /// module), and it costs about a tenth of the detection.
+    /// module); it costs about 4 % of the detection's time.
     Binomial5,
 }
 
