@@ -313,7 +313,7 @@ pub(super) fn find_board(
     scratch.steps.resize(n, [[0.0; 2]; 2]);
     scratch.tried.clear();
     scratch.tried.resize(n, false);
-    // Seeds: candidates with four neighbours, strongest first (the candidates come sorted).
+    // Seeds: candidates with three or more links, strongest first (the candidates come sorted).
     scratch.order.clear();
     scratch
         .order

@@ -37,15 +37,19 @@
 //!    3/4 of the segment, the points a fifth of its length to either side differ by at least
 //!    [`ChessboardConfig::min_edge_contrast`] with one sign. A diagonal pair reads one square on
 //!    both sides, a pair two steps apart flips the sign at the corner between, and clutter
-//!    rarely has edges at all. Only mutual links (each among the other's four) are kept.
+//!    rarely has edges at all. One link per direction: the nearest that passes, unless a
+//!    farther one in the same 25 deg cone responds more than twice as strongly (on noisy
+//!    images a noise saddle near the edge line can be nearer than the true neighbour). Only
+//!    mutual links (each among the other's four) are kept.
 //! 4. **Growing** (Geiger's growing by consistent grid vectors, without his energy): from the
 //!    strongest candidate with three or more links, each link is classified by the step vectors
 //!    carried from the corner it leaves (the closest of `+-u, +-v` within
 //!    [`ChessboardConfig::max_step_angle`] and [`ChessboardConfig::max_step_ratio`] in length),
 //!    which gives the new corner its integer label and its own step vectors, so perspective
 //!    may bend the grid steadily. A label is never given twice.
-//! 5. **Window**: the complete `cols x rows` (or transposed) window of labels with the largest
-//!    summed response; its cells must alternate dark and light, each by at least
+//! 5. **Window**: the complete `cols x rows` (or transposed) windows of labels, strongest
+//!    summed response first (the grown grid often has extra T-junctions where the squares meet
+//!    the margin); the first whose cells alternate dark and light, each by at least
 //!    `min_edge_contrast` from its four neighbours, which rejects a grid grown on anything but a
 //!    chessboard.
 //! 6. **Order** (OpenCV's rule, checked against its corners on all 28 real photos of
