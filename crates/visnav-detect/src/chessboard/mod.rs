@@ -63,7 +63,8 @@
 //!    corner is topmost (what OpenCV 5.1 gives on the 6x6 boards, not a rule it states).
 //! 7. **Refinement** ([`Refiner`]): [`Refiner::Saddle`] by default, whose fixed point is the
 //!    corner's centre of symmetry and so has no bias under tilt (derived in the
-//!    [`saddle`](self) module); [`Refiner::CornerSubPix`] is OpenCV's, for parity.
+//!    [`saddle`](self) module), and which rejects the board where a corner's fit is not a
+//!    saddle; [`Refiner::CornerSubPix`] is OpenCV's, for parity.
 //!
 //! # Measured
 //! - **OpenCV's 28 stereo photos** (`tests/chessboard_realdata.rs`, 9x6, against OpenCV 5.1):
