@@ -75,8 +75,9 @@
 //!   0.408 / 0.458 px from `findChessboardCorners` + `cornerSubPix` (the 11 px half-window
 //!   drifts up to 6 px on the outer corners of the smaller boards), 0.249 / 0.249 px from
 //!   `findChessboardCornersSB` (which finds 24 of 28) and, on the 10 views every detector
-//!   finds, 0.213 / 0.222 px from the `calib-targets` crate (0.15.5; it returns 55 corners on
-//!   two photos) against our 0.164 / 0.165. At half size (320x240, squares of 12 to 18 px)
+//!   finds, 0.213 / 0.222 px from `calib-targets` (the ChESS-based Rust crate, through its
+//!   PyPI bindings 0.15.5; it returns 55 corners on two photos) against our 0.164 / 0.165, so
+//!   this detector is kept rather than that crate (issue 15 asks for the more accurate). At half size (320x240, squares of 12 to 18 px)
 //!   all 28 are found, and the corners scaled back lie 0.072 px RMS from the full-size ones.
 //!   Turned by 90, 180 and 270 deg, eight photos keep OpenCV's order.
 //! - **Simulator renders with exact truth** (`tests/chessboard_sim.rs`, noisy sensor, 13
