@@ -126,9 +126,16 @@ fn every_board_opencv_finds_is_found_in_its_order() {
     let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
     let (mut cv_found, mut found) = (0, 0);
     let mut worst: f64 = 0.0;
+    // `VISNAV_CHESSBOARD_DUMP=FILE` writes our corners for `gen_chessboard.py --peers FILE`
+    // (calibration RMS of every detector's corners).
+    let mut dump = serde_json::Map::new();
     for g in &golden {
         let img = load(&g.file);
         let ours = det.find(&img.view(), PATTERN).unwrap();
+        if let Some(c) = &ours {
+            let list: Vec<[f64; 2]> = c.iter().map(|p| [p.x, p.y]).collect();
+            dump.insert(g.file.clone(), serde_json::json!(list));
+        }
         let Some(cv) = &g.corners else {
             assert!(ours.is_none(), "{}: OpenCV finds no board, we do", g.file);
             continue;
@@ -174,6 +181,10 @@ fn every_board_opencv_finds_is_found_in_its_order() {
     );
     assert_eq!(found, cv_found);
     assert_eq!(cv_found, 28);
+    if let Ok(path) = std::env::var("VISNAV_CHESSBOARD_DUMP") {
+        std::fs::write(&path, serde_json::Value::Object(dump).to_string()).unwrap();
+        eprintln!("wrote our corners to {path}");
+    }
 }
 
 #[test]
@@ -309,5 +320,212 @@ fn corner_sub_pix_matches_opencv_on_a_lossless_image() {
              {max:.2e} px (OpenCV vs truth RMS {t_rms:.3} max {t_max:.3})"
         );
         assert!(max < 1e-4, "win {win:?}: {max} px");
+    }
+}
+
+/// OpenCV's order on other pattern parities (synthetic boards of the golden file, turned by 30,
+/// 150 and 250 deg): even x even (8x6), odd x odd (7x5), even x odd (8x5), square (6x6) and
+/// 9x6 again.
+#[test]
+fn order_matches_opencv_on_other_patterns() {
+    let text = std::fs::read_to_string(GOLDEN).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let cases = v["orders"].as_array().unwrap();
+    assert_eq!(cases.len(), 15);
+    let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
+    let mut agree = Vec::new();
+    for c in cases {
+        let name = c["image"].as_str().unwrap();
+        let pattern = PatternSize {
+            cols: c["pattern"][0].as_u64().unwrap() as u32,
+            rows: c["pattern"][1].as_u64().unwrap() as u32,
+        };
+        let img = load_gray_u8(format!(
+            "{}/tests/golden/{name}",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
+        let cv = points(&c["corners"]).expect("OpenCV finds every synthetic board");
+        let ours = det
+            .find(&img.view(), pattern)
+            .unwrap()
+            .unwrap_or_else(|| panic!("{name}: not found"));
+        let same = ours.iter().enumerate().all(|(k, p)| nearest(&cv, p) == k);
+        let (rms, max) = rms_max(&ours, &cv);
+        eprintln!("{name}: same order {same}, vs OpenCV RMS {rms:.3} max {max:.3} px");
+        agree.push((name, same));
+    }
+    let differ: Vec<_> = agree.iter().filter(|a| !a.1).map(|a| a.0).collect();
+    assert!(
+        differ.is_empty(),
+        "order differs from OpenCV's on {differ:?}"
+    );
+}
+
+/// `img` turned by 90 deg counterclockwise `k` times, as `np.rot90(img, k)`.
+fn rot90(img: &Image<u8>, k: u64) -> Image<u8> {
+    let mut cur = img.clone();
+    for _ in 0..k % 4 {
+        let (w, h) = (cur.width() as usize, cur.height() as usize);
+        let src = cur.as_slice();
+        // out[y'][x'] = src[x'][w - 1 - y'], out is h wide and w high.
+        let data: Vec<u8> = (0..w * h)
+            .map(|i| {
+                let (x2, y2) = (i % h, i / h);
+                src[x2 * w + (w - 1 - y2)]
+            })
+            .collect();
+        cur = Image::from_vec(h as u32, w as u32, 1, data).unwrap();
+    }
+    cur
+}
+
+/// The photos turned by 90, 180 and 270 deg: OpenCV's order is the board's own (its first
+/// corner is the same physical corner in every view), and so is ours.
+#[test]
+fn order_matches_opencv_on_turned_photos() {
+    let text = std::fs::read_to_string(GOLDEN).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let cases = v["rotated"].as_array().unwrap();
+    assert_eq!(cases.len(), 24);
+    let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
+    let mut worst: f64 = 0.0;
+    for c in cases {
+        let file = c["file"].as_str().unwrap();
+        let k = c["rot90"].as_u64().unwrap();
+        let cv = points(&c["corners"]).expect("OpenCV finds every turned board");
+        let img = rot90(&load(file), k);
+        let ours = det
+            .find(&img.view(), PATTERN)
+            .unwrap()
+            .unwrap_or_else(|| panic!("{file} turned {k}x90 deg: not found"));
+        for (i, p) in ours.iter().enumerate() {
+            assert_eq!(nearest(&cv, p), i, "{file} turned {k}x90 deg: corner {i}");
+        }
+        worst = worst.max(rms_max(&ours, &cv).1);
+    }
+    eprintln!(
+        "24 turned photos: OpenCV's order; largest distance to its (unrefined) corners {worst:.2} px"
+    );
+}
+
+/// `img` averaged over 2x2 blocks (rounded): pixel `(x, y)` of the result covers full-size
+/// pixels `2x, 2x + 1` by `2y, 2y + 1`, so its centre is full-size `(2x + 0.5, 2y + 0.5)`.
+fn half_size(img: &Image<u8>) -> Image<u8> {
+    let (w, h) = (img.width() as usize / 2, img.height() as usize / 2);
+    let (s, fw) = (img.as_slice(), img.width() as usize);
+    let data = (0..w * h)
+        .map(|k| {
+            let (x, y) = (2 * (k % w), 2 * (k / w));
+            let sum: u32 = [
+                s[y * fw + x],
+                s[y * fw + x + 1],
+                s[(y + 1) * fw + x],
+                s[(y + 1) * fw + x + 1],
+            ]
+            .iter()
+            .map(|&v| u32::from(v))
+            .sum();
+            ((sum + 2) / 4) as u8
+        })
+        .collect();
+    Image::from_vec(w as u32, h as u32, 1, data).unwrap()
+}
+
+/// The photos at half size (320x240, squares of 12 to 18 px): every board is still found, and
+/// its saddle corners, scaled back, land on the full-size ones (a check of the refiner that
+/// needs no reference detector: its error at either scale shows up here).
+#[test]
+fn half_size_photos_give_the_same_corners() {
+    let golden = golden();
+    let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
+    let mut all = Stats::new();
+    for g in &golden {
+        let img = load(&g.file);
+        let full = det.find(&img.view(), PATTERN).unwrap().unwrap();
+        let half = det
+            .find(&half_size(&img).view(), PATTERN)
+            .unwrap()
+            .unwrap_or_else(|| panic!("{}: not found at half size", g.file));
+        let scaled: Vec<Point2<f64>> = half
+            .iter()
+            .map(|p| Point2::new(2.0 * p.x + 0.5, 2.0 * p.y + 0.5))
+            .collect();
+        all.add(&scaled, &full);
+    }
+    eprintln!(
+        "half-size photos: 28 of 28 found; scaled back, RMS {:.3} px, max {:.3} px from the full-size corners",
+        all.rms(),
+        all.max
+    );
+    // Measured 0.072 / 0.426 px (full-size pixels).
+    assert!(all.rms() < 0.09 && all.max < 0.5);
+}
+
+/// Gaussian samples from a seeded xorshift (Box-Muller).
+struct Noise(u64);
+
+impl Noise {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        ((self.0 >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn gauss(&mut self) -> f64 {
+        let (u1, u2) = (self.uniform(), self.uniform());
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+}
+
+/// A degradation of a pixel: `(value, x / width, noise) -> value`.
+type Degrade<'a> = &'a dyn Fn(f64, f64, &mut Noise) -> f64;
+
+/// The photos darkened, noisier and unevenly lit: every board is still found (OpenCV 5.1 finds
+/// all 28 of each too), and the corners move by what the noise costs.
+#[test]
+fn degraded_photos_are_still_found() {
+    let golden = golden();
+    let mut det = ChessboardDetector::new(ChessboardConfig::default()).unwrap();
+    let mut noise = Noise(0x2545_f491_4f6c_dd1d);
+    let variants: [(&str, Degrade<'_>); 5] = [
+        ("x0.15 (contrast ~30)", &|v, _, _| 0.15 * v),
+        ("noise sigma 12", &|v, _, n| v + 12.0 * n.gauss()),
+        ("noise sigma 20", &|v, _, n| v + 20.0 * n.gauss()),
+        ("x0.3 + noise 4", &|v, _, n| 0.3 * v + 4.0 * n.gauss()),
+        ("lit 0.25 to 1 across", &|v, x, _| v * (0.25 + 0.75 * x)),
+    ];
+    for (name, f) in variants {
+        let mut moved = Stats::new();
+        for g in &golden {
+            let img = load(&g.file);
+            let clean = det.find(&img.view(), PATTERN).unwrap().unwrap();
+            let w = img.width() as usize;
+            let data = img
+                .as_slice()
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| {
+                    let x = (k % w) as f64 / w as f64;
+                    f(f64::from(v), x, &mut noise).round().clamp(0.0, 255.0) as u8
+                })
+                .collect();
+            let bad = Image::from_vec(img.width(), img.height(), 1, data).unwrap();
+            let found = det
+                .find(&bad.view(), PATTERN)
+                .unwrap()
+                .unwrap_or_else(|| panic!("{} {name}: not found", g.file));
+            moved.add(&found, &clean);
+        }
+        eprintln!(
+            "{name:22}: 28 of 28 found; corners RMS {:.3} px, max {:.3} px from the clean photos'",
+            moved.rms(),
+            moved.max
+        );
+        assert!(
+            moved.max < 1.0,
+            "{name}: a corner moved {:.2} px",
+            moved.max
+        );
     }
 }

@@ -1,8 +1,9 @@
 //! From x-corner candidates to the board's grid: neighbours that share a chessboard edge, a
-//! grid grown from a seed by consistent step vectors, the `cols x rows` window, and OpenCV's
-//! corner order.
+//! grid grown from a seed by consistent step vectors, and the `cols x rows` window (ordered by
+//! the `order` module).
 
 use super::gray::Gray;
+use super::order;
 use std::collections::{HashMap, VecDeque};
 
 /// A candidate x-corner (pixel centres at integers).
@@ -45,7 +46,20 @@ pub(super) struct GridScratch {
     order: Vec<u32>,
     window: Vec<[f32; 2]>,
     cells: Vec<f32>,
+    windows: Vec<Window>,
 }
+
+/// A complete window of the labelled grid: its summed response and its offset.
+#[derive(Debug, Clone, Copy)]
+struct Window {
+    score: f32,
+    oi: usize,
+    oj: usize,
+    transposed: bool,
+}
+
+/// Complete windows checked per component, strongest first.
+const MAX_WINDOWS: usize = 8;
 
 const NONE: u32 = u32::MAX;
 
@@ -128,26 +142,42 @@ fn link_neighbours(
             scratch.near.truncate(k);
         }
         scratch.near.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // One neighbour per direction (a cone of 25 deg): the nearest candidate in it that shares
+        // an edge with this one, unless a farther one that also does responds more than twice
+        // as strongly. On noisy images a noise saddle near the edge line (a few times weaker
+        // than a corner) can be nearer than the true neighbour; two corners of one board differ
+        // by far less, and a farther corner in the cone (two steps away on a skewed grid) can
+        // pass the edge test, so only a clearly stronger one takes the place.
         let mut chosen = [NONE; 4];
         let mut count = 0usize;
         for &(d2, j) in &scratch.near {
-            if count == 4 {
-                break;
-            }
             let Some(cj) = cands.get(j as usize) else {
                 continue;
             };
             let d = sub(cj.p, ci.p);
             let len = d2.sqrt();
-            let taken = chosen[..count].iter().any(|&c| {
+            let same_cone = chosen[..count].iter().position(|&c| {
                 cands.get(c as usize).is_some_and(|cc| {
                     let e = sub(cc.p, ci.p);
                     dot(e, d) > cos_same * norm(e) * len
                 })
             });
-            if !taken && shares_edge(img, ci.p, cj.p, params.min_edge_contrast) {
-                chosen[count] = j;
-                count += 1;
+            let stronger = |k: usize| {
+                cands
+                    .get(chosen[k] as usize)
+                    .is_some_and(|cc| cj.response > 2.0 * cc.response)
+            };
+            match same_cone {
+                Some(k)
+                    if stronger(k) && shares_edge(img, ci.p, cj.p, params.min_edge_contrast) =>
+                {
+                    chosen[k] = j;
+                }
+                None if count < 4 && shares_edge(img, ci.p, cj.p, params.min_edge_contrast) => {
+                    chosen[count] = j;
+                    count += 1;
+                }
+                _ => {}
             }
         }
         scratch.nbrs[i] = chosen;
@@ -260,20 +290,6 @@ fn grow(cands: &[Candidate], seed: usize, params: &GridParams, scratch: &mut Gri
     true
 }
 
-/// Mean grey level of the cell spanned by four corners: its centre and the four points halfway
-/// from the centre to each corner.
-fn cell_value(img: &Gray<'_>, q: [[f32; 2]; 4]) -> f32 {
-    let c = [
-        (q[0][0] + q[1][0] + q[2][0] + q[3][0]) / 4.0,
-        (q[0][1] + q[1][1] + q[2][1] + q[3][1]) / 4.0,
-    ];
-    let mut s = img.bilinear(c[0], c[1]);
-    for p in q {
-        s += img.bilinear(0.5 * (c[0] + p[0]), 0.5 * (c[1] + p[1]));
-    }
-    s / 5.0
-}
-
 /// Finds a complete `cols x rows` grid of candidates and writes its corners to `out` in
 /// OpenCV's order; false (and `out` empty) when no seed grows one.
 pub(super) fn find_board(
@@ -297,7 +313,7 @@ pub(super) fn find_board(
     scratch.steps.resize(n, [[0.0; 2]; 2]);
     scratch.tried.clear();
     scratch.tried.resize(n, false);
-    // Seeds: candidates with four neighbours, strongest first (the candidates come sorted).
+    // Seeds: candidates with three or more links, strongest first (the candidates come sorted).
     scratch.order.clear();
     scratch
         .order
@@ -332,34 +348,22 @@ pub(super) fn find_board(
     false
 }
 
-/// The complete `cols x rows` window of the labelled component with the highest summed
-/// response, checked (adjacent cells alternate dark and light) and ordered.
-fn select_window(
-    img: &Gray<'_>,
-    cands: &[Candidate],
-    cols: usize,
-    rows: usize,
-    params: &GridParams,
-    scratch: &mut GridScratch,
-    out: &mut Vec<[f32; 2]>,
-) -> bool {
+/// Lays the labelled component out as a dense grid in `scratch.dense`; its size `(gw, gh)`, or
+/// `None` for an empty or implausibly sparse component.
+fn densify(cands: &[Candidate], scratch: &mut GridScratch) -> Option<(usize, usize, i32, i32)> {
     let labels = || {
         scratch
             .members
             .iter()
             .filter_map(|&m| scratch.label[m as usize])
     };
-    let (Some(i0), Some(i1), Some(j0), Some(j1)) = (
-        labels().map(|l| l.0).min(),
-        labels().map(|l| l.0).max(),
-        labels().map(|l| l.1).min(),
-        labels().map(|l| l.1).max(),
-    ) else {
-        return false;
-    };
+    let i0 = labels().map(|l| l.0).min()?;
+    let i1 = labels().map(|l| l.0).max()?;
+    let j0 = labels().map(|l| l.1).min()?;
+    let j1 = labels().map(|l| l.1).max()?;
     let (gw, gh) = ((i1 - i0 + 1) as usize, (j1 - j0 + 1) as usize);
     if gw.saturating_mul(gh) > 16 * cands.len().max(64) {
-        return false;
+        return None;
     }
     scratch.dense.clear();
     scratch.dense.resize(gw * gh, None);
@@ -368,11 +372,22 @@ fn select_window(
             scratch.dense[(j - j0) as usize * gw + (i - i0) as usize] = Some(m);
         }
     }
+    Some((gw, gh, i0, j0))
+}
+
+/// Every complete `cols x rows` window of the dense grid (rows of the pattern along i, or
+/// along j when transposed) with its summed response into `scratch.windows`, strongest first.
+fn complete_windows(
+    cands: &[Candidate],
+    cols: usize,
+    rows: usize,
+    gw: usize,
+    gh: usize,
+    scratch: &mut GridScratch,
+) {
     let dense = &scratch.dense;
     let at = |i: usize, j: usize| dense.get(j * gw + i).copied().flatten();
-    // (window along i, window along j, transposed): rows of the pattern run along i unless
-    // transposed.
-    let mut best: Option<(f32, usize, usize, bool)> = None;
+    scratch.windows.clear();
     for transposed in [false, true] {
         let (wi, wj) = if transposed {
             (rows, cols)
@@ -393,129 +408,111 @@ fn select_window(
                         }
                     }
                 }
-                if best.is_none_or(|b| score > b.0) {
-                    best = Some((score, oi, oj, transposed));
-                }
+                scratch.windows.push(Window {
+                    score,
+                    oi,
+                    oj,
+                    transposed,
+                });
             }
         }
+        // A square pattern's transposed windows are the same windows; the order may transpose.
         if cols == rows {
             break;
         }
     }
-    let Some((_, oi, oj, transposed)) = best else {
-        return false;
-    };
-    // window[r * cols + c]: row r, column c of the pattern (before choosing among the flips).
-    scratch.window.clear();
-    for r in 0..rows {
-        for c in 0..cols {
-            let (i, j) = if transposed {
-                (oi + r, oj + c)
-            } else {
-                (oi + c, oj + r)
-            };
-            match at(i, j).and_then(|m| cands.get(m as usize)) {
-                Some(cand) => scratch.window.push(cand.p),
-                None => return false,
-            }
-        }
-    }
-    order_board(
-        img,
-        &scratch.window,
-        cols,
-        rows,
-        params.min_edge_contrast,
-        &mut scratch.cells,
-        out,
-    )
+    scratch.windows.sort_by(|a, b| b.score.total_cmp(&a.score));
 }
 
-/// Checks that adjacent cells alternate and picks OpenCV's order among the grid's flips:
-/// `(p[cols-1] - p[0]) x (p[cols] - p[cols-1]) > 0` (rows run clockwise to the next row in image
-/// coordinates, y down), then the first corner's cell dark (the corner of a black corner
-/// square, as OpenCV starts from a corner quad), then the first row above the last.
-fn order_board(
+/// The strongest complete `cols x rows` window of the labelled component that passes the cell
+/// check, ordered as OpenCV orders it, into `out`. The grown grid is often larger than the
+/// pattern (on the real photos, up to nine extra corners: T-junctions where the squares meet
+/// the white margin, which pass the edge test), hence the choice by summed response.
+fn select_window(
     img: &Gray<'_>,
-    g: &[[f32; 2]],
+    cands: &[Candidate],
     cols: usize,
     rows: usize,
-    min_contrast: f32,
-    cells: &mut Vec<f32>,
+    params: &GridParams,
+    scratch: &mut GridScratch,
     out: &mut Vec<[f32; 2]>,
 ) -> bool {
-    out.clear();
-    if cols < 2 || rows < 2 || g.len() != cols * rows {
+    let Some((gw, gh, _, _)) = densify(cands, scratch) else {
         return false;
-    }
-    let (cw, ch) = (cols - 1, rows - 1);
-    let p = |r: usize, c: usize| g.get(r * cols + c).copied().unwrap_or([0.0; 2]);
-    cells.clear();
-    for r in 0..ch {
-        for c in 0..cw {
-            cells.push(cell_value(
-                img,
-                [p(r, c), p(r, c + 1), p(r + 1, c + 1), p(r + 1, c)],
-            ));
-        }
-    }
-    // Dark parity: the parity whose cells are darker on average.
-    let mut sums = [0.0f32; 2];
-    let mut counts = [0.0f32; 2];
-    for r in 0..ch {
-        for c in 0..cw {
-            sums[(r + c) % 2] += cells[r * cw + c];
-            counts[(r + c) % 2] += 1.0;
-        }
-    }
-    let dark_parity = usize::from(sums[1] * counts[0] < sums[0] * counts[1]);
-    let dark = |r: usize, c: usize| (r + c) % 2 == dark_parity;
-    for r in 0..ch {
-        for c in 0..cw {
-            let v = cells[r * cw + c];
-            for (rr, cc) in [(r + 1, c), (r, c + 1)] {
-                if rr < ch && cc < cw {
-                    let u = cells[rr * cw + cc];
-                    let step = if dark(r, c) { u - v } else { v - u };
-                    if step < min_contrast {
-                        return false;
-                    }
+    };
+    complete_windows(cands, cols, rows, gw, gh, scratch);
+    let dense = &scratch.dense;
+    let at = |i: usize, j: usize| dense.get(j * gw + i).copied().flatten();
+    for wk in 0..scratch.windows.len().min(MAX_WINDOWS) {
+        let Window {
+            oi, oj, transposed, ..
+        } = scratch.windows[wk];
+        // window[r * cols + c]: row r, column c of the pattern (before choosing among the
+        // flips).
+        scratch.window.clear();
+        for r in 0..rows {
+            for c in 0..cols {
+                let (i, j) = if transposed {
+                    (oi + r, oj + c)
+                } else {
+                    (oi + c, oj + r)
+                };
+                if let Some(cand) = at(i, j).and_then(|m| cands.get(m as usize)) {
+                    scratch.window.push(cand.p);
                 }
             }
         }
-    }
-    let mut best: Option<(bool, bool, [bool; 2])> = None;
-    for flip in [[false, false], [false, true], [true, false], [true, true]] {
-        let q = |r: usize, c: usize| {
-            p(
-                if flip[0] { rows - 1 - r } else { r },
-                if flip[1] { cols - 1 - c } else { c },
+        if scratch.window.len() == cols * rows
+            && order::order_board(
+                img,
+                &scratch.window,
+                cols,
+                rows,
+                params.min_edge_contrast,
+                &mut scratch.cells,
+                out,
             )
+        {
+            return true;
+        }
+    }
+    false
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edge_test_links_grid_neighbours_only() {
+        // 10 px squares from (20, 20), top-left dark; inner corners at 29.5 + 10 k.
+        let (w, h) = (100usize, 90usize);
+        let mut data = vec![200u8; w * h];
+        for y in 20..70 {
+            for x in 20..80 {
+                if ((x - 20) / 10 + (y - 20) / 10) % 2 == 0 {
+                    data[y * w + x] = 30;
+                }
+            }
+        }
+        let img = Gray {
+            data: &data,
+            width: w,
+            height: h,
         };
-        let (p0, p1, p2) = (q(0, 0), q(0, cols - 1), q(1, 0));
-        if cross(sub(p1, p0), sub(p2, p1)) <= 0.0 {
-            continue;
-        }
-        let first_dark = dark(
-            if flip[0] { ch - 1 } else { 0 },
-            if flip[1] { cw - 1 } else { 0 },
+        let c = |i: f32, j: f32| [29.5 + 10.0 * i, 29.5 + 10.0 * j];
+        assert!(shares_edge(&img, c(1.0, 1.0), c(2.0, 1.0), 8.0), "right");
+        assert!(shares_edge(&img, c(1.0, 1.0), c(1.0, 2.0), 8.0), "down");
+        assert!(
+            !shares_edge(&img, c(1.0, 1.0), c(2.0, 2.0), 8.0),
+            "diagonal"
         );
-        let top_first = q(rows - 1, 0)[1] >= p0[1];
-        let key = (first_dark, top_first, flip);
-        if best.is_none_or(|b| (key.0, key.1) > (b.0, b.1)) {
-            best = Some(key);
-        }
+        assert!(
+            !shares_edge(&img, c(0.0, 1.0), c(2.0, 1.0), 8.0),
+            "two steps"
+        );
+        assert!(!shares_edge(&img, c(1.0, 1.0), c(1.0, 1.0), 8.0), "itself");
+        // Contrast below the gate.
+        assert!(!shares_edge(&img, c(1.0, 1.0), c(2.0, 1.0), 200.0));
     }
-    let Some((_, _, flip)) = best else {
-        return false;
-    };
-    for r in 0..rows {
-        for c in 0..cols {
-            out.push(p(
-                if flip[0] { rows - 1 - r } else { r },
-                if flip[1] { cols - 1 - c } else { c },
-            ));
-        }
-    }
-    true
 }

@@ -22,39 +22,90 @@
 //! Schuster, "Automatic camera and range sensor calibration using a single shot", ICRA 2012)
 //! and OpenCV's own `findChessboardCornersSB` (Duda and Frese, BMVC 2018) do:
 //!
-//! 1. **Response** ([`response`](self) module): the ChESS detector (Bennett and Lasenby, "ChESS
-//!    -- Quick and robust detection of chess-board features", CVIU 118, 2014) on a ring of 16
-//!    samples, `R = SR - DR - 16 MR` (sum, difference and mean responses, derived there). It is
+//! 1. **Response** ([`response`](self) module): the ChESS detector (Bennett and Lasenby,
+//!    "ChESS -- Quick and robust detection of chess-board features", CVIU 118, 2014) on the
+//!    image smoothed by a 5x5 binomial ([`Prefilter`]; without it pixel noise fills the squares
+//!    with candidates), on a ring of 16 samples, `R = SR - DR - 16 MR` (sum, difference and mean responses, derived there). It is
 //!    near zero on edges, blobs and flat ground and about `8 x contrast` on an x-corner at any
 //!    rotation, in one pass of integer arithmetic; Geiger's correlation with oriented
 //!    prototypes at several scales costs many filters for the same decision.
 //! 2. **Candidates**: local maxima of `R` above [`ChessboardConfig::min_response`], at most
-//!    [`ChessboardConfig::max_candidates`], strongest first.
+//!    [`ChessboardConfig::max_candidates`], strongest first, kept where the saddle refiner's
+//!    quadratic fit around them is a saddle (one fit: a noise peak on an edge is not).
 //! 3. **Neighbours** ([`grid`](self) module): two candidates are grid neighbours when the
 //!    segment between them runs along one chessboard edge, tested directly: at 1/4, 1/2 and
 //!    3/4 of the segment, the points a fifth of its length to either side differ by at least
 //!    [`ChessboardConfig::min_edge_contrast`] with one sign. A diagonal pair reads one square on
 //!    both sides, a pair two steps apart flips the sign at the corner between, and clutter
-//!    rarely has edges at all. Only mutual links (each among the other's four) are kept.
+//!    rarely has edges at all. One link per direction: the nearest that passes, unless a
+//!    farther one in the same 25 deg cone responds more than twice as strongly (on noisy
+//!    images a noise saddle near the edge line can be nearer than the true neighbour). Only
+//!    mutual links (each among the other's four) are kept.
 //! 4. **Growing** (Geiger's growing by consistent grid vectors, without his energy): from the
 //!    strongest candidate with three or more links, each link is classified by the step vectors
 //!    carried from the corner it leaves (the closest of `+-u, +-v` within
 //!    [`ChessboardConfig::max_step_angle`] and [`ChessboardConfig::max_step_ratio`] in length),
 //!    which gives the new corner its integer label and its own step vectors, so perspective
 //!    may bend the grid steadily. A label is never given twice.
-//! 5. **Window**: the complete `cols x rows` (or transposed) window of labels with the largest
-//!    summed response; its cells must alternate dark and light, each by at least
+//! 5. **Window**: the complete `cols x rows` (or transposed) windows of labels, strongest
+//!    summed response first (the grown grid often has extra T-junctions where the squares meet
+//!    the margin); the first whose cells alternate dark and light, each by at least
 //!    `min_edge_contrast` from its four neighbours, which rejects a grid grown on anything but a
 //!    chessboard.
 //! 6. **Order** (OpenCV's rule, checked against its corners on all 28 real photos of
-//!    `tests/chessboard_realdata.rs`): of the four row-major orders with `cols` corners per row,
-//!    the two with `(p[cols-1] - p[0]) x (p[cols] - p[cols-1]) > 0` (image coordinates, y down),
-//!    then the one whose first corner touches a dark cell (OpenCV starts from a black corner
-//!    square; for 9x6 this decides), then the one whose first row is above its last (OpenCV's
-//!    rule for even x even patterns, whose four corner squares are all black).
+//!    `tests/chessboard_realdata.rs` and on synthetic 8x6, 7x5, 8x5, 6x6 and 9x6 boards turned
+//!    three ways): of the row-major orders with `cols` corners per row, those with
+//!    `(p[cols-1] - p[0]) x (p[cols] - p[cols-1]) > 0` (image coordinates, y down), then the
+//!    one whose first corner touches a dark cell (OpenCV starts from a black corner square; for
+//!    9x6 and 8x5 this decides), then the one whose first row is above its last (OpenCV's rule
+//!    for even x even patterns, whose four corner squares are all black; it also decides odd x
+//!    odd ones), then, for a square pattern (which may also be transposed), the one whose first
+//!    corner is topmost (what OpenCV 5.1 gives on the 6x6 boards, not a rule it states).
 //! 7. **Refinement** ([`Refiner`]): [`Refiner::Saddle`] by default, whose fixed point is the
 //!    corner's centre of symmetry and so has no bias under tilt (derived in the
-//!    [`saddle`](self) module); [`Refiner::CornerSubPix`] is OpenCV's, for parity.
+//!    [`saddle`](self) module), and which rejects the board where a corner's fit is not a
+//!    saddle; [`Refiner::CornerSubPix`] is OpenCV's, for parity.
+//!
+//! # Measured
+//! - **OpenCV's 28 stereo photos** (`tests/chessboard_realdata.rs`, 9x6, against OpenCV 5.1):
+//!   all 28 boards found, in OpenCV's order; every corner within 0.79 px of one of OpenCV's
+//!   estimates of it. Calibrating the 13 canonical views of each camera with
+//!   `cv2.calibrateCamera` from each detector's corners (`tools/golden/gen_chessboard.py
+//!   --peers`) gives an RMS reprojection error of 0.166 / 0.164 px (left / right) from ours,
+//!   0.408 / 0.458 px from `findChessboardCorners` + `cornerSubPix` (the 11 px half-window
+//!   drifts up to 6 px on the outer corners of the smaller boards), 0.249 / 0.249 px from
+//!   `findChessboardCornersSB` (which finds 24 of 28) and, on the 10 views every detector
+//!   finds, 0.213 / 0.222 px from `calib-targets` (the ChESS-based Rust crate, through its
+//!   PyPI bindings 0.15.5; it returns 55 corners on two photos) against our 0.164 / 0.165, so
+//!   this detector is kept rather than that crate (issue 15 asks for the more accurate). At half size (320x240, squares of 12 to 18 px)
+//!   all 28 are found, and the corners scaled back lie 0.072 px RMS from the full-size ones.
+//!   Turned by 90, 180 and 270 deg, eight photos keep OpenCV's order.
+//! - **Simulator renders with exact truth** (`tests/chessboard_sim.rs`, noisy sensor, 13
+//!   cases: roll 90 and 180 deg, tilt 60 and 70 deg, yaw 60 deg, contrast 0.3 to 0.6, no border
+//!   on a dark ground, the border covered, 8 to 60 px squares, 2 px defocus): 0.012 px RMS,
+//!   0.043 px at worst; noise-free (the refiner's bias) 0.008 px RMS against cornerSubPix's
+//!   0.026 px with a 5 px half-window and 1.7 px with 11 px, which reaches other corners on small
+//!   or steep boards. A contrast of 0.4 to 0.5 is still found (0.066 px RMS); a 75 deg tilt is
+//!   not.
+//! - **Degraded photos**: darkened to 0.15 (a contrast of about 30 grey levels), with
+//!   Gaussian noise of 12 or 20 grey levels, darkened to 0.3 with noise of 4, or lit from 0.25
+//!   to 1 across: 28 of 28 found in each case (as OpenCV), every corner within 0.46 px of the
+//!   clean photo's. Without the [`Prefilter`], noise of 12 leaves 1 of 28.
+//! - **Speed** (one core, release, the 28 photos): 54 to 59 ms of CPU time with the saddle
+//!   refiner (45 ms unrefined, 68 to 75 ms with `CornerSubPix`), against 166 to 187 ms for
+//!   OpenCV 5.1's `findChessboardCorners` + `cornerSubPix` on one thread, both timed by
+//!   process CPU time in the same sessions (wall times on the loaded two-core machine: 50 to
+//!   80 ms against 136 to 280 ms; `benches/chessboard.rs`, `gen_chessboard.py --time`). An
+//!   image with no board (the simulator's terrain) takes about 1.2 ms.
+//!
+//! # Limits
+//! - The whole `cols x rows` grid must be seen: a board cut by the image edge, or one whose
+//!   inner corner is covered, is `None` (as for OpenCV); corners within
+//!   [`ChessboardConfig::ring_radius_px`] of the image border are not detected.
+//! - A board with more inner corners than `pattern` gives the window of the strongest summed
+//!   response, which need not be the one meant; give the board's full size.
+//! - Squares of 8 px are found at the default ring radius of 5 px (tested); for smaller ones the
+//!   ring reaches the next corners, and a smaller [`ChessboardConfig::ring_radius_px`] is needed.
 //!
 //! # Example
 //! ```
@@ -96,8 +147,10 @@
 
 mod gray;
 mod grid;
+mod order;
 mod response;
 mod saddle;
+mod smooth;
 mod subpix;
 
 use gray::Gray;
@@ -314,7 +367,8 @@ impl SubPixConfig {
 #[non_exhaustive]
 pub enum Refiner {
     /// The saddle point of a Gaussian-weighted quadratic fit (the default; unbiased, see the
-    /// module docs).
+    /// module docs). It also checks the board: where a corner's fit is not a saddle, the board
+    /// is rejected (`None`) rather than returned with a point that is not a corner.
     Saddle(SaddleConfig),
     /// OpenCV's `cornerSubPix`, for parity with OpenCV pipelines.
     CornerSubPix(SubPixConfig),
@@ -328,12 +382,26 @@ impl Default for Refiner {
     }
 }
 
-/// Detector settings. [`Default`] suits boards of 10 px squares and more in 320x240 to
+/// What the ChESS response reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Prefilter {
+    /// The image as given: the fastest, for clean images.
+    None,
+    /// The image smoothed by a 5x5 binomial (`[1 4 6 4 1] / 16` per axis, sigma 1 px; the
+    /// default): pixel noise otherwise fills the squares with candidates (see the `smooth`
+    /// module); it costs about 4 % of the detection's time.
+    Binomial5,
+}
+
+/// Detector settings. [`Default`] suits boards of 8 px squares and more in 320x240 to
 /// 1920x1080 frames.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ChessboardConfig {
-    /// Radius of the ChESS ring, pixels (3..=10). Default 5 (the paper's): squares from about
-    /// 10 px on a side.
+    /// What the response reads. Default [`Prefilter::Binomial5`].
+    pub prefilter: Prefilter,
+    /// Radius of the ChESS ring, pixels (3..=10). Default 5 (the paper's): squares from 8 px on
+    /// a side (tested) to the whole image.
     pub ring_radius_px: u32,
     /// A candidate is the largest response in the `(2 r + 1)^2` window around it, pixels
     /// (1..=10). Default 3.
@@ -355,7 +423,9 @@ pub struct ChessboardConfig {
     /// radians (0.1..=0.8). Default 0.6 (34 deg).
     pub max_step_angle: f64,
     /// Largest ratio of a step's length to the carried step's, and of its inverse (1.1..=4).
-    /// Default 1.8.
+    /// Default 1.8: the carried step comes from whole-pixel candidates, so on 8 px squares a
+    /// true step reads up to 10 / 6 of the previous one; a point far off the grid is caught by
+    /// the edge test and the saddle checks instead.
     pub max_step_ratio: f64,
     /// Seeds grown before giving up (1..=1000). Default 30.
     pub max_seeds: usize,
@@ -366,6 +436,7 @@ pub struct ChessboardConfig {
 impl Default for ChessboardConfig {
     fn default() -> Self {
         Self {
+            prefilter: Prefilter::Binomial5,
             ring_radius_px: 5,
             nms_radius_px: 3,
             min_response: 40.0,
@@ -475,6 +546,8 @@ pub struct ChessboardDetector {
     config: ChessboardConfig,
     ring: [(isize, isize); RING],
     gray: Vec<u8>,
+    smoothed: Vec<u8>,
+    smooth_rows: Vec<u16>,
     rows: Vec<i16>,
     response: Vec<i16>,
     peaks: Vec<Peak>,
@@ -494,6 +567,8 @@ impl ChessboardDetector {
             config,
             ring: response::ring_offsets(config.ring_radius_px),
             gray: Vec::new(),
+            smoothed: Vec::new(),
+            smooth_rows: Vec::new(),
             rows: Vec::new(),
             response: Vec::new(),
             peaks: Vec::new(),
@@ -516,7 +591,9 @@ impl ChessboardDetector {
     /// board is found.
     ///
     /// # Errors
-    /// [`ChessboardError::InvalidPattern`], [`ChessboardError::NotGrey`].
+    /// [`ChessboardError::InvalidPattern`], [`ChessboardError::NotGrey`], and
+    /// [`ChessboardError::ImageTooSmall`] for [`Refiner::CornerSubPix`] on an image smaller than
+    /// its window (`2 win + 5`, OpenCV's assertion).
     pub fn find(
         &mut self,
         image: &ImageView<'_, u8>,
@@ -547,6 +624,9 @@ impl ChessboardDetector {
             });
         }
         let (w, h) = (image.width() as usize, image.height() as usize);
+        if let Refiner::CornerSubPix(s) = &self.config.refiner {
+            check_subpix_size(w, h, s)?;
+        }
         self.gray.clear();
         for row in image.rows() {
             self.gray.extend_from_slice(row);
@@ -560,8 +640,19 @@ impl ChessboardDetector {
             height: h,
         };
         let c = &self.config;
+        let smoothed = match c.prefilter {
+            Prefilter::Binomial5 => {
+                smooth::binomial5(&gray, &mut self.smooth_rows, &mut self.smoothed);
+                Gray {
+                    data: &self.smoothed,
+                    width: w,
+                    height: h,
+                }
+            }
+            Prefilter::None => gray,
+        };
         response::chess_response(
-            &gray,
+            &smoothed,
             &self.ring,
             c.ring_radius_px as usize,
             &mut self.rows,
@@ -576,11 +667,23 @@ impl ChessboardDetector {
             c.max_candidates.max(pattern.count()),
             &mut self.peaks,
         );
+        // Only saddles: a maximum of the response where the fit around it is not a saddle is
+        // a noise peak on an edge or in a square, which could otherwise take a corner's place
+        // in the grid.
+        let sigma = match &c.refiner {
+            Refiner::Saddle(s) => s.sigma_px,
+            _ => SaddleConfig::default().sigma_px,
+        };
         self.candidates.clear();
-        self.candidates.extend(self.peaks.iter().map(|p| Candidate {
-            p: [p.x as f32, p.y as f32],
-            response: p.response,
-        }));
+        for p in &self.peaks {
+            let q = [f64::from(p.x), f64::from(p.y)];
+            if saddle::is_saddle(&gray, q, sigma, &mut self.weights) {
+                self.candidates.push(Candidate {
+                    p: [p.x as f32, p.y as f32],
+                    response: p.response,
+                });
+            }
+        }
         if !grid::find_board(
             &gray,
             &self.candidates,
@@ -597,35 +700,55 @@ impl ChessboardDetector {
                 .iter()
                 .map(|p| Point2::new(f64::from(p[0]), f64::from(p[1]))),
         );
-        match &c.refiner {
-            Refiner::Saddle(s) => {
-                let params = s.params();
-                for p in corners.iter_mut() {
-                    if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params, &mut self.weights) {
-                        *p = Point2::new(q[0], q[1]);
-                    }
-                }
-            }
-            Refiner::CornerSubPix(s) => {
-                if check_subpix_size(w, h, s).is_ok() {
-                    let params = s.params();
-                    subpix::mask_into(&params, &mut self.mask);
-                    for p in corners.iter_mut() {
-                        let q = subpix::refine(
-                            &gray,
-                            &self.mask,
-                            &params,
-                            [p.x as f32, p.y as f32],
-                            &mut self.patch,
-                        );
-                        *p = Point2::new(f64::from(q[0]), f64::from(q[1]));
-                    }
-                }
-            }
-            Refiner::None => {}
+        let ok = refine_all(
+            &c.refiner,
+            &gray,
+            corners,
+            &mut self.weights,
+            &mut self.mask,
+            &mut self.patch,
+        );
+        if !ok {
+            corners.clear();
         }
-        Ok(true)
+        Ok(ok)
     }
+}
+
+/// `corners` refined in place by `refiner` (the scratch buffers are the detector's); false
+/// when the saddle refiner finds no saddle at a corner (the grid took a point on an edge or in
+/// a square: the board is rejected rather than returned with it). A corner whose window leaves
+/// the image keeps its whole-pixel position.
+fn refine_all(
+    refiner: &Refiner,
+    gray: &Gray<'_>,
+    corners: &mut [Point2<f64>],
+    weights: &mut Vec<f64>,
+    mask: &mut Vec<f32>,
+    patch: &mut Vec<f32>,
+) -> bool {
+    match refiner {
+        Refiner::Saddle(s) => {
+            let params = s.params();
+            for p in corners.iter_mut() {
+                match saddle::refine(gray, [p.x, p.y], &params, weights) {
+                    saddle::Outcome::Saddle(q) => *p = Point2::new(q[0], q[1]),
+                    saddle::Outcome::NotSaddle => return false,
+                    saddle::Outcome::OutOfImage => {}
+                }
+            }
+        }
+        Refiner::CornerSubPix(s) => {
+            let params = s.params();
+            subpix::mask_into(&params, mask);
+            for p in corners.iter_mut() {
+                let q = subpix::refine(gray, mask, &params, [p.x as f32, p.y as f32], patch);
+                *p = Point2::new(f64::from(q[0]), f64::from(q[1]));
+            }
+        }
+        Refiner::None => {}
+    }
+    true
 }
 
 /// The `pattern`'s inner corners in `image` (see [`ChessboardDetector::find`]); allocates a
@@ -710,7 +833,8 @@ pub fn refine_saddle(
     let mut weights = Vec::new();
     let mut refined = 0;
     for p in corners.iter_mut() {
-        if let Some(q) = saddle::refine(&gray, [p.x, p.y], &params, &mut weights) {
+        if let saddle::Outcome::Saddle(q) = saddle::refine(&gray, [p.x, p.y], &params, &mut weights)
+        {
             *p = Point2::new(q[0], q[1]);
             refined += 1;
         }
@@ -757,6 +881,91 @@ mod tests {
         assert!(bad.validate().is_err());
         assert!(PatternSize { cols: 2, rows: 6 }.validate().is_err());
         assert!(PatternSize { cols: 9, rows: 6 }.validate().is_ok());
+    }
+
+    /// Random images (noise, stripes, scaled-up checkers of random size and phase), random
+    /// patterns and random corner positions: every call answers.
+    #[test]
+    fn random_inputs_never_panic() {
+        let mut s = 0x9e37_79b9u32;
+        let mut rnd = move || {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s
+        };
+        let configs = [
+            ChessboardConfig::default(),
+            ChessboardConfig {
+                ring_radius_px: 3,
+                nms_radius_px: 1,
+                min_response: 0.0,
+                refiner: Refiner::CornerSubPix(SubPixConfig {
+                    win: [2, 2],
+                    ..Default::default()
+                }),
+                ..Default::default()
+            },
+        ];
+        for round in 0..400 {
+            let (w, h) = (1 + rnd() % 90, 1 + rnd() % 70);
+            let kind = rnd() % 3;
+            let cell = 2 + rnd() % 9;
+            let (ox, oy) = (rnd() % cell, rnd() % cell);
+            let data: Vec<u8> = (0..w * h)
+                .map(|i| {
+                    let (x, y) = (i % w + ox, i / w + oy);
+                    match kind {
+                        0 => (rnd() >> 24) as u8,
+                        1 => {
+                            if x % cell < cell / 2 {
+                                20
+                            } else {
+                                230
+                            }
+                        }
+                        _ => {
+                            if (x / cell + y / cell) % 2 == 0 {
+                                15
+                            } else {
+                                240
+                            }
+                        }
+                    }
+                })
+                .collect();
+            let img = Image::from_vec(w, h, 1, data).unwrap();
+            let pattern = PatternSize {
+                cols: 3 + rnd() % 6,
+                rows: 3 + rnd() % 6,
+            };
+            let cfg = &configs[round % 2];
+            match find_corners(&img, pattern, cfg) {
+                Ok(Some(c)) => assert_eq!(c.len(), pattern.count()),
+                Ok(None) | Err(ChessboardError::ImageTooSmall { .. }) => {}
+                Err(e) => panic!("{e}"),
+            }
+            let mut pts: Vec<Point2<f64>> = (0..8)
+                .map(|_| {
+                    let f = |v: u32| match v % 5 {
+                        0 => f64::NAN,
+                        1 => -1e9,
+                        2 => 1e300,
+                        _ => f64::from(v % 100) - 5.0,
+                    };
+                    Point2::new(f(rnd()), f(rnd()))
+                })
+                .collect();
+            let _ = refine_saddle(&img, &mut pts, &SaddleConfig::default()).unwrap();
+            let _ = corner_sub_pix(
+                &img,
+                &mut pts,
+                &SubPixConfig {
+                    win: [1, 1],
+                    ..Default::default()
+                },
+            );
+        }
     }
 
     #[test]
