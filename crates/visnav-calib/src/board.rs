@@ -87,8 +87,8 @@ impl BoardSpec {
         match parts.as_slice() {
             ["chessboard", size, square] => {
                 let (cols, rows) = parse_size(size, spec)?;
-                if cols < 2 || rows < 2 {
-                    return Err(bad("a chessboard needs at least 2x2 inner corners"));
+                if cols < 3 || rows < 3 {
+                    return Err(bad("a chessboard needs at least 3x3 inner corners (OpenCV's rule)"));
                 }
                 if cols == rows {
                     // OpenCV's corner order is ambiguous on a square grid under rotation.
@@ -469,6 +469,7 @@ mod tests {
         for bad in [
             "chessboard:9x6",
             "chessboard:9x9:0.025",
+            "chessboard:2x5:0.025",
             "chessboard:9x6:25",
             "chessboard:nine:0.025",
             "charuco:5x7:0.04:0.05:DICT_6X6_250",
