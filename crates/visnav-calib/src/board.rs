@@ -88,7 +88,9 @@ impl BoardSpec {
             ["chessboard", size, square] => {
                 let (cols, rows) = parse_size(size, spec)?;
                 if cols < 3 || rows < 3 {
-                    return Err(bad("a chessboard needs at least 3x3 inner corners (OpenCV's rule)"));
+                    return Err(bad(
+                        "a chessboard needs at least 3x3 inner corners (OpenCV's rule)",
+                    ));
                 }
                 if cols == rows {
                     // OpenCV's corner order is ambiguous on a square grid under rotation.
