@@ -21,6 +21,8 @@ declare -A allowed=(
     [visnav-sim]="visnav-geom visnav-image"
     [visnav-io]="visnav-geom visnav-image"
     [visnav-bus]="visnav-geom visnav-io"
+    # The fuzz bodies (crates/visnav-fuzz) call the readers and detectors; nothing depends on it.
+    [visnav-fuzz]="visnav-image visnav-io visnav-bus visnav-sim visnav-detect"
     [visnav-missions]="visnav-geom visnav-image visnav-io visnav-sim visnav-detect visnav-pose visnav-calib visnav-track visnav-terrain visnav-control visnav-bus"
 )
 # Crates that are libraries under the command line: never argument parsing, terminal progress

@@ -40,22 +40,26 @@ fn map_image_error(path: &Path, err: image::ImageError, encoding: bool) -> Image
 }
 
 fn decode(path: &Path) -> Result<DynamicImage> {
-    let reader = image::ImageReader::open(path).map_err(|source| ImageError::Io {
+    let bytes = std::fs::read(path).map_err(|source| ImageError::Io {
         path: path.to_path_buf(),
         source,
     })?;
-    let reader = reader
-        .with_guessed_format()
-        .map_err(|source| ImageError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
-    if std::fs::metadata(path).is_ok_and(|m| m.len() == 0) {
+    decode_memory(&bytes, path)
+}
+
+fn decode_memory(bytes: &[u8], path: &Path) -> Result<DynamicImage> {
+    if bytes.is_empty() {
         return Err(ImageError::Decode {
             path: path.to_path_buf(),
             reason: "file is empty".to_string(),
         });
     }
+    let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|source| ImageError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
     if reader.format().is_none() {
         return Err(ImageError::Decode {
             path: path.to_path_buf(),
@@ -79,7 +83,19 @@ fn unsupported(path: &Path, img: &DynamicImage, wanted: &str) -> ImageError {
 /// truncated or not an image, [`ImageError::UnsupportedFormat`] for 16-bit or float files.
 pub fn load_u8(path: impl AsRef<Path>) -> Result<Image<u8>> {
     let path = path.as_ref();
-    let img = decode(path)?;
+    u8_from_dynamic(path, decode(path)?)
+}
+
+/// [`load_u8`] on the bytes of a file already in memory (a camera's MJPEG buffer, a network
+/// message); `path` only names the bytes in errors.
+///
+/// # Errors
+/// As [`load_u8`], but for [`ImageError::Io`].
+pub fn decode_u8(bytes: &[u8], path: &Path) -> Result<Image<u8>> {
+    u8_from_dynamic(path, decode_memory(bytes, path)?)
+}
+
+fn u8_from_dynamic(path: &Path, img: DynamicImage) -> Result<Image<u8>> {
     let (w, h) = (img.width(), img.height());
     match img {
         DynamicImage::ImageLuma8(b) => Image::from_vec(w, h, 1, b.into_raw()),
@@ -96,7 +112,18 @@ pub fn load_u8(path: impl AsRef<Path>) -> Result<Image<u8>> {
 /// As [`load_u8`]; [`ImageError::UnsupportedFormat`] for 8-bit or float files.
 pub fn load_u16(path: impl AsRef<Path>) -> Result<Image<u16>> {
     let path = path.as_ref();
-    let img = decode(path)?;
+    u16_from_dynamic(path, decode(path)?)
+}
+
+/// [`load_u16`] on the bytes of a file already in memory; `path` only names them in errors.
+///
+/// # Errors
+/// As [`load_u16`], but for [`ImageError::Io`].
+pub fn decode_u16(bytes: &[u8], path: &Path) -> Result<Image<u16>> {
+    u16_from_dynamic(path, decode_memory(bytes, path)?)
+}
+
+fn u16_from_dynamic(path: &Path, img: DynamicImage) -> Result<Image<u16>> {
     let (w, h) = (img.width(), img.height());
     match img {
         DynamicImage::ImageLuma16(b) => Image::from_vec(w, h, 1, b.into_raw()),
@@ -113,7 +140,19 @@ pub fn load_u16(path: impl AsRef<Path>) -> Result<Image<u16>> {
 /// # Errors
 /// As [`load_u8`].
 pub fn load_gray_u8(path: impl AsRef<Path>) -> Result<Image<u8>> {
-    let img = load_u8(path)?;
+    gray_of(load_u8(path)?)
+}
+
+/// [`load_gray_u8`] on the bytes of a file already in memory; `path` only names them in
+/// errors.
+///
+/// # Errors
+/// As [`load_u8`], but for [`ImageError::Io`].
+pub fn decode_gray_u8(bytes: &[u8], path: &Path) -> Result<Image<u8>> {
+    gray_of(decode_u8(bytes, path)?)
+}
+
+fn gray_of(img: Image<u8>) -> Result<Image<u8>> {
     if img.channels() == 1 {
         return Ok(img);
     }
@@ -156,6 +195,27 @@ pub fn save_u8(path: impl AsRef<Path>, image: &ImageView<'_, u8>) -> Result<()> 
     dynamic
         .save(path)
         .map_err(|e| map_image_error(path, e, true))
+}
+
+/// The PNG file of an 8-bit grey or RGB image, in memory (what [`save_u8`] writes to a `.png`).
+///
+/// # Errors
+/// [`ImageError::Encode`] for an image of another channel count or an encoder failure.
+pub fn encode_png_u8(image: &ImageView<'_, u8>) -> Result<Vec<u8>> {
+    let name = Path::new("memory.png");
+    let (w, h) = image.size();
+    let data = packed(image);
+    let dynamic = match image.channels() {
+        1 => image::GrayImage::from_raw(w, h, data).map(DynamicImage::ImageLuma8),
+        3 => image::RgbImage::from_raw(w, h, data).map(DynamicImage::ImageRgb8),
+        _ => None,
+    }
+    .ok_or_else(|| buffer_error(name))?;
+    let mut out = std::io::Cursor::new(Vec::new());
+    dynamic
+        .write_to(&mut out, image::ImageFormat::Png)
+        .map_err(|e| map_image_error(name, e, true))?;
+    Ok(out.into_inner())
 }
 
 /// Save a 16-bit grey or RGB image (`.png` or `.pgm`/`.ppm`; JPEG cannot hold 16 bits).

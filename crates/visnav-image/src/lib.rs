@@ -79,7 +79,10 @@ pub use crate::gaussian::{
 };
 pub use crate::image::{Image, ImageView, ImageViewMut};
 pub use crate::integral::IntegralImage;
-pub use crate::io::{load_gray_u8, load_u8, load_u16, save_u8, save_u16};
+pub use crate::io::{
+    decode_gray_u8, decode_u8, decode_u16, encode_png_u8, load_gray_u8, load_u8, load_u16, save_u8,
+    save_u16,
+};
 pub use crate::pixel::Pixel;
 pub use crate::pyramid::{Pyramid, PyramidScratch, pyr_down_size, pyr_down_u8, pyr_up_u8};
 pub use crate::remap::{Interpolation, remap};

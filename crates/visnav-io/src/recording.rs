@@ -270,6 +270,15 @@ pub fn read_recording(path: impl AsRef<Path>) -> Result<Recording, RecordingErro
         path: path.to_path_buf(),
         source,
     })?;
+    parse_recording(&bytes, path)
+}
+
+/// [`read_recording`] on the bytes of a recording already in memory; `path` only names them in
+/// errors.
+///
+/// # Errors
+/// [`RecordingError::Mcap`] for bytes that are not an MCAP file.
+pub fn parse_recording(bytes: &[u8], path: &Path) -> Result<Recording, RecordingError> {
     if bytes.len() < 8 || &bytes[..8] != mcap::MAGIC {
         return Err(mcap_err(path, "not an MCAP file (no magic at the start)"));
     }
@@ -282,9 +291,9 @@ pub fn read_recording(path: impl AsRef<Path>) -> Result<Recording, RecordingErro
         Some(damage) => {
             complete = false;
             stopped_because = Some(damage.reason);
-            bytes.get(..damage.offset).unwrap_or(&bytes)
+            bytes.get(..damage.offset).unwrap_or(bytes)
         }
-        None => &bytes[..],
+        None => bytes,
     };
     // MessageStream reads linearly and needs no summary, so a truncated file yields what
     // precedes the cut. For a complete file it also validates the end.

@@ -179,29 +179,7 @@ impl Shared {
 
     /// Decodes one raw frame and applies it.
     fn on_frame(&self, raw: &MAVLinkMessageRaw) {
-        let frame_len = match raw {
-            MAVLinkMessageRaw::V1(m) => m.raw_bytes().len(),
-            MAVLinkMessageRaw::V2(m) => m.raw_bytes().len(),
-        };
-        let parsed = MavMessage::parse(raw.version(), raw.message_id(), raw.payload());
-        let now = Instant::now();
-        let is_ack = matches!(parsed, Ok(MavMessage::COMMAND_ACK(_)));
-        {
-            let mut state = self.lock();
-            state.stats.frames += 1;
-            state.stats.frame_bytes += frame_len as u64;
-            match &parsed {
-                Ok(message) => {
-                    let header = MavHeader {
-                        system_id: raw.system_id(),
-                        component_id: raw.component_id(),
-                        sequence: raw.sequence(),
-                    };
-                    state.apply(header, message, now, &self.config);
-                }
-                Err(_) => state.stats.undecodable_frames += 1,
-            }
-        }
+        let is_ack = self.lock().apply_frame(raw, Instant::now(), &self.config);
         if is_ack {
             self.ack_arrived.notify_all();
         }

@@ -67,4 +67,4 @@ pub use frames::{NedPose, VehiclePose};
 pub use mavlink::dialects::common::{
     MavAutopilot, MavCmd, MavResult, MavSensorOrientation, MavState, MavType,
 };
-pub use state::{LinkStats, RangeReading, Stamped, Telemetry, VehicleStatus};
+pub use state::{LinkStats, RangeReading, Stamped, Telemetry, TelemetryDecoder, VehicleStatus};

@@ -6,7 +6,8 @@
 
 use super::config::MavlinkConfig;
 use super::frames::{NedPose, VehiclePose, visnav_pose_from_ned, yaw_rate_from_ned};
-use mavlink::MavHeader;
+use mavlink::error::MessageReadError;
+use mavlink::{MAVLinkMessageRaw, MavHeader, MavlinkReader, Message};
 use mavlink::dialects::common::{
     MavAutopilot, MavCmd, MavMessage, MavModeFlag, MavResult, MavState, MavType,
 };
@@ -177,6 +178,35 @@ impl LinkState {
             .map(|v| (v.value.system_id, v.value.component_id))
     }
 
+    /// Decodes one raw frame (its CRC already checked by the reader) and applies it; returns
+    /// whether it was a COMMAND_ACK.
+    pub(crate) fn apply_frame(
+        &mut self,
+        raw: &MAVLinkMessageRaw,
+        now: Instant,
+        config: &MavlinkConfig,
+    ) -> bool {
+        let frame_len = match raw {
+            MAVLinkMessageRaw::V1(m) => m.raw_bytes().len(),
+            MAVLinkMessageRaw::V2(m) => m.raw_bytes().len(),
+        };
+        let parsed = MavMessage::parse(raw.version(), raw.message_id(), raw.payload());
+        self.stats.frames += 1;
+        self.stats.frame_bytes += frame_len as u64;
+        match &parsed {
+            Ok(message) => {
+                let header = MavHeader {
+                    system_id: raw.system_id(),
+                    component_id: raw.component_id(),
+                    sequence: raw.sequence(),
+                };
+                self.apply(header, message, now, config);
+            }
+            Err(_) => self.stats.undecodable_frames += 1,
+        }
+        matches!(parsed, Ok(MavMessage::COMMAND_ACK(_)))
+    }
+
     /// Applies one parsed message.
     pub(crate) fn apply(
         &mut self,
@@ -307,6 +337,64 @@ impl LinkState {
                 received_at: position.received_at.min(yaw.received_at),
             });
         }
+    }
+}
+
+/// The link thread's decoding without a socket: the bytes a vehicle sent (a capture, a test
+/// vector, a fuzzer's input) decoded into the same [`Telemetry`] and [`LinkStats`] that
+/// [`super::MavlinkRover`] keeps, every reading stamped `received_at`.
+///
+/// ```
+/// use std::time::Instant;
+/// use visnav_io::mavlink::{MavlinkConfig, TelemetryDecoder};
+///
+/// let mut decoder = TelemetryDecoder::new(MavlinkConfig::default());
+/// decoder.feed(b"not a MAVLink frame", Instant::now());
+/// assert_eq!(decoder.stats().frames, 0);
+/// assert_eq!(decoder.stats().discarded_bytes(), 19);
+/// ```
+#[derive(Debug)]
+pub struct TelemetryDecoder {
+    state: LinkState,
+    config: MavlinkConfig,
+}
+
+impl TelemetryDecoder {
+    /// A decoder that has seen nothing, filtering messages as `config` says (vehicle ids).
+    pub fn new(config: MavlinkConfig) -> Self {
+        Self {
+            state: LinkState::new(),
+            config,
+        }
+    }
+
+    /// Decodes every complete frame in `bytes` (garbage between frames is skipped, as on the
+    /// link); a frame cut at the end of `bytes` is dropped, not kept for the next call.
+    pub fn feed(&mut self, bytes: &[u8], received_at: Instant) {
+        self.state.stats.bytes_received += bytes.len() as u64;
+        let mut reader = MavlinkReader::new(bytes);
+        // Every frame takes at least a header's bytes, so a reader that still answers after
+        // this many reads is not reading (a bound rather than trust in the reader).
+        for _ in 0..=bytes.len() {
+            match reader.read_any_raw_message::<MavMessage>() {
+                Ok(raw) => {
+                    self.state.apply_frame(&raw, received_at, &self.config);
+                }
+                Err(MessageReadError::Io(_)) => break,
+                // Anything else the reader reports is skipped, as the link thread does.
+                Err(_) => {}
+            }
+        }
+    }
+
+    /// What has been learnt so far.
+    pub fn telemetry(&self) -> &Telemetry {
+        &self.state.telemetry
+    }
+
+    /// Counts of what arrived.
+    pub fn stats(&self) -> LinkStats {
+        self.state.stats
     }
 }
 
