@@ -53,21 +53,40 @@ pub fn image(data: &[u8]) {
 /// calibrations, and ROS camera_info. Bytes that are not UTF-8 are read with U+FFFD in their
 /// place, so every input reaches the parsers.
 ///
-/// Invariant: a document written back (YAML or XML) reads back as the same tree.
+/// Invariants: a document written back as YAML reads back as the same document; written as
+/// XML it reads back, and the second round trip changes nothing.
 pub fn calibration(data: &[u8]) {
     let text = String::from_utf8_lossy(data);
     let path = Path::new("fuzz.yml");
     if let Ok(doc) = filestorage::parse_named(&text, path) {
         let _ = visnav_io::camera_from_document(&doc);
         let _ = visnav_io::stereo_from_document(&doc);
-        for format in [filestorage::Format::Yaml, filestorage::Format::Xml] {
-            if let Ok(written) = doc.to_string(format) {
-                let again = filestorage::parse_named(&written, path);
-                assert!(
-                    again.as_ref().is_ok_and(|a| a.root == doc.root),
-                    "{format:?} round trip changed the document:\n{written}\n{again:?}"
-                );
-            }
+        // YAML says what each node is, so what it writes reads back as the same document
+        // (compared as the text written again: NaN, which files may hold, is not equal to
+        // itself in the tree).
+        if let Ok(written) = doc.to_string(filestorage::Format::Yaml) {
+            let again = filestorage::parse_named(&written, path)
+                .and_then(|d| d.to_string(filestorage::Format::Yaml));
+            assert!(
+                again.as_ref().is_ok_and(|a| *a == written),
+                "YAML round trip changed the document:\n{written}\n{again:?}"
+            );
+        }
+        // XML does not (an empty list, an empty map and an empty string are all `<a></a>`; a
+        // one-element list reads as its element, as in OpenCV): what it writes reads back,
+        // and from then on stays the same.
+        if let Ok(written) = doc.to_string(filestorage::Format::Xml) {
+            let once = filestorage::parse_named(&written, path)
+                .and_then(|d| d.to_string(filestorage::Format::Xml));
+            let twice = once.as_ref().ok().map(|w| {
+                filestorage::parse_named(w, path)
+                    .and_then(|d| d.to_string(filestorage::Format::Xml))
+                    .ok()
+            });
+            assert!(
+                once.is_ok() && twice == Some(once.as_ref().ok().cloned()),
+                "XML round trip does not settle:\n{written}\n{once:?}\n{twice:?}"
+            );
         }
     }
     let _ = visnav_io::parse_ros_camera_info(&text);
