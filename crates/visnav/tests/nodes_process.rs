@@ -110,13 +110,18 @@ fn driving_since(rover: &Path, since_ns: u64, seconds: f64) -> bool {
         >= seconds * 10.0
 }
 
+/// The resident memory of process `pid`, kB. Panics when it cannot be read: a probe that
+/// read 0 would pass any bound.
 fn rss_kb(pid: u32) -> u64 {
-    std::fs::read_to_string(format!("/proc/{pid}/status"))
-        .unwrap_or_default()
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status"))
+        .unwrap_or_else(|e| panic!("cannot read /proc/{pid}/status: {e}"));
+    let kb: u64 = status
         .lines()
         .find_map(|l| l.strip_prefix("VmRSS:"))
         .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
-        .unwrap_or(0)
+        .unwrap_or_else(|| panic!("no VmRSS in /proc/{pid}/status:\n{status}"));
+    assert!(kb > 0, "process {pid} reports no resident memory");
+    kb
 }
 
 fn stats_line(child: Child) -> serde_json::Value {
@@ -223,10 +228,13 @@ fn lander_killed_and_restarted_and_a_flood_the_rover_stops_resumes_and_loses_not
         &dir.join("ground.log"),
     );
     let mut lander = node(
+        // Killed below; the duration only bounds it if the test fails before the kill.
         &[
             "lander",
             "--connect",
             &r,
+            "--duration",
+            "40",
             "--record",
             dir.join("lander1").to_str().unwrap(),
         ],
