@@ -62,7 +62,7 @@ for t in "${targets[@]}"; do
         status=1
         for f in "$out"/default/crashes/id:*; do
             echo "crash in $t: $f" >&2
-            od -An -tx1 -v "$f" | head -40 >&2
+            head -c 640 "$f" | od -An -tx1 -v >&2
         done
     fi
 done

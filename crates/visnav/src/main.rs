@@ -73,9 +73,10 @@ fn main() -> std::process::ExitCode {
     match run(cli) {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(err) => {
-            // Errors are reported once, here, with their whole context chain.
-            eprintln!("error: {err:#}");
-            std::process::ExitCode::FAILURE
+            // Errors are reported once, here, with their whole context chain on one line,
+            // each cause said once.
+            eprintln!("error: {}", cmd::error_text(&err));
+            std::process::ExitCode::from(cmd::EXIT_FAILURE)
         }
     }
 }

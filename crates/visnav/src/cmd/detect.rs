@@ -61,11 +61,13 @@ fn solution_json(s: &PlanarSolution) -> Value {
     })
 }
 
-/// Runs `visnav detect`.
+/// Runs `visnav detect`: one JSON object per image on stdout, `{"file", "markers", "ms"}`, or
+/// `{"file", "error"}` for an image that cannot be read or searched; the batch goes on past
+/// it and fails at the end.
 ///
 /// # Errors
-/// A dictionary, camera or image that cannot be read; `--marker-length` without `--camera`
-/// or vice versa.
+/// A dictionary or camera that cannot be read; `--marker-length` without `--camera` or vice
+/// versa (before any image); after the last image, how many images failed.
 pub fn run(args: &Args) -> Result<()> {
     let dict = dictionary(&args.dict)?;
     let camera = match (&args.camera, args.marker_length) {
@@ -78,23 +80,93 @@ pub fn run(args: &Args) -> Result<()> {
         (None, None) => None,
         _ => bail!("--camera and --marker-length go together"),
     };
-    // The camera is read at the first image: a file without an image size (as many scripts
-    // write them) takes the image's size.
-    let mut cam: Option<visnav_geom::CameraModel> = None;
-    let mut detector = Detector::new(dict, DetectorConfig::default())?;
-    let pose_config = MarkerPoseConfig::default();
+    let mut batch = Batch {
+        camera,
+        cam: None,
+        detector: Detector::new(dict, DetectorConfig::default())?,
+        pose_config: MarkerPoseConfig::default(),
+    };
+    let mut failed = 0usize;
+    let mut first_failure = None;
     for path in &args.images {
+        let out = match batch.detect_one(path) {
+            Ok(out) => out,
+            // A bad image is reported in its line and the next one goes on; a camera that
+            // cannot be read fails every image, so it ends the run.
+            Err(BatchError::Image(e)) => {
+                failed += 1;
+                let text = super::error_text(&e);
+                first_failure.get_or_insert_with(|| text.clone());
+                json!({ "file": path.display().to_string(), "error": text })
+            }
+            Err(BatchError::Fatal(e)) => return Err(e),
+        };
+        if args.jsonl || !args.json {
+            println!("{}", serde_json::to_string(&out)?);
+        } else {
+            println!("{}", serde_json::to_string_pretty(&out)?);
+        }
+    }
+    if let Some(first) = first_failure {
+        bail!(
+            "{failed} of {} images failed (each has an \"error\" line on stdout); the first: \
+             {first}",
+            args.images.len()
+        );
+    }
+    Ok(())
+}
+
+/// What fails one image, and what fails the whole run.
+#[derive(Debug)]
+enum BatchError {
+    Image(anyhow::Error),
+    Fatal(anyhow::Error),
+}
+
+/// The detector and the camera (read at the first image that loads: a file without an image
+/// size, as many scripts write them, takes the image's size).
+#[derive(Debug)]
+struct Batch {
+    camera: Option<(PathBuf, f64)>,
+    cam: Option<visnav_geom::CameraModel>,
+    detector: Detector,
+    pose_config: MarkerPoseConfig,
+}
+
+impl Batch {
+    fn detect_one(&mut self, path: &std::path::Path) -> Result<Value, BatchError> {
         let image = visnav_image::load_gray_u8(path)
-            .with_context(|| format!("reading image {}", path.display()))?;
-        if let (Some((cam_path, _)), None) = (&camera, &cam) {
+            .with_context(|| format!("reading image {}", path.display()))
+            .map_err(BatchError::Image)?;
+        if let (Some((cam_path, _)), None) = (&self.camera, &self.cam) {
             let read = visnav_io::read_camera(cam_path)
                 .or_else(|_| visnav_io::read_camera_with_fallback_size(cam_path, image.size()));
-            cam = Some(read.with_context(|| format!("reading camera {}", cam_path.display()))?);
+            self.cam = Some(
+                read.with_context(|| format!("reading camera {}", cam_path.display()))
+                    .map_err(BatchError::Fatal)?,
+            );
+        }
+        if let Some(cam) = &self.cam
+            && (cam.width, cam.height) != image.size()
+        {
+            // The intrinsics are in the calibration's pixels: poses from another size are
+            // wrong, not approximate.
+            return Err(BatchError::Image(anyhow::anyhow!(
+                "{} is {}x{}, the camera calibration {}x{}",
+                path.display(),
+                image.width(),
+                image.height(),
+                cam.width,
+                cam.height
+            )));
         }
         let start = Instant::now();
-        let found = detector
+        let found = self
+            .detector
             .detect(&image.view())
-            .with_context(|| format!("detecting markers in {}", path.display()))?;
+            .with_context(|| format!("detecting markers in {}", path.display()))
+            .map_err(BatchError::Image)?;
         let mut markers = Vec::with_capacity(found.len());
         for d in &found {
             let mut m = json!({
@@ -103,8 +175,8 @@ pub fn run(args: &Args) -> Result<()> {
                 "hamming": d.hamming,
                 "confidence": d.confidence,
             });
-            if let (Some((_, len)), Some(cam)) = (&camera, &cam) {
-                match solve_square(cam, &d.corners, *len, &pose_config) {
+            if let (Some((_, len)), Some(cam)) = (&self.camera, &self.cam) {
+                match solve_square(cam, &d.corners, *len, &self.pose_config) {
                     Ok(pose) => {
                         let mut p = solution_json(&pose.best);
                         if let Value::Object(o) = &mut p {
@@ -121,16 +193,10 @@ pub fn run(args: &Args) -> Result<()> {
             markers.push(m);
         }
         let ms = start.elapsed().as_secs_f64() * 1e3;
-        let out = json!({
+        Ok(json!({
             "file": path.display().to_string(),
             "markers": markers,
             "ms": ms,
-        });
-        if args.jsonl || !args.json {
-            println!("{}", serde_json::to_string(&out)?);
-        } else {
-            println!("{}", serde_json::to_string_pretty(&out)?);
-        }
+        }))
     }
-    Ok(())
 }

@@ -106,7 +106,7 @@ fn run_fix(args: &FixArgs) -> Result<()> {
         let file = path.display().to_string();
         let line = match fix_one(path, &args.camera, &target, detector, &mut sensor) {
             Ok(v) => v,
-            Err(e) => json!({"file": file, "error": format!("{e:#}")}),
+            Err(e) => json!({"file": file, "error": super::error_text(&e)}),
         };
         println!("{}", serde_json::to_string(&line)?);
     }

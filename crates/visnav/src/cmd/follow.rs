@@ -458,7 +458,7 @@ fn run_frames(args: &Args) -> Result<()> {
         };
         let line = match follower.on_frame(&frame.image.view(), frame.time_ns, &telemetry) {
             Ok(out) => frame_line(index, frame.time_ns, &out),
-            Err(e) => json!({"frame": index, "error": format!("{e:#}")}),
+            Err(e) => json!({"frame": index, "error": super::error_text(&e)}),
         };
         println!("{line}");
         index += 1;

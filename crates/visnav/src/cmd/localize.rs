@@ -141,7 +141,7 @@ pub fn run(command: Command) -> Result<()> {
                 )
             })
             .map_or_else(
-                |e| json!({ "error": format!("{e:#}") }),
+                |e| json!({ "error": super::error_text(&e) }),
                 |fix| fix_json(&fix),
             );
         println!("{line}");

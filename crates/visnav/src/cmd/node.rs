@@ -218,11 +218,12 @@ fn hardware_source(
     use visnav_io::markerboard::{MarkerBoard, MarkerBoardConfig};
     use visnav_io::source::{CameraConfig, StereoPairConfig, V4l2StereoPair};
     use visnav_missions::lander::source::BoardAndCameras;
+    // The board first: a serial device that is not there is said before the cameras start.
+    let board = MarkerBoard::open(MarkerBoardConfig::new(board.to_string_lossy()))
+        .with_context(|| format!("opening the marker board {}", board.display()))?;
     let camera = CameraConfig::default();
     let cameras = V4l2StereoPair::open(left, right, camera, StereoPairConfig::default())
         .context("opening the cameras")?;
-    let board = MarkerBoard::open(MarkerBoardConfig::new(board.to_string_lossy()))
-        .with_context(|| format!("opening the marker board {}", board.display()))?;
     Ok((
         Box::new(BoardAndCameras::new(board, Box::new(cameras))),
         (camera.width, camera.height),
