@@ -40,3 +40,26 @@ fn scenario_floats_survive_a_json_round_trip() {
     let v: f64 = serde_json::from_str("0.22222222226179938").unwrap();
     assert_eq!(v, 0.22222222226179938_f64);
 }
+
+/// A record whose length is near `u64::MAX` (or far past the end of the file) made the mcap
+/// reader overflow (`attempt to add with overflow` in its linear reader, a subtraction in its
+/// chunk reader): a panic with overflow checks on, a wrapped length without. Fixed in
+/// `visnav_io::recording`: such a record is damage, cut off and reported before the reader
+/// sees it.
+#[test]
+fn a_record_length_past_the_file_is_damage_not_an_overflow() {
+    for (name, bytes) in inputs("recording", "record-length-overflows") {
+        let rec = visnav_io::recording::parse_recording(&bytes, Path::new(&name));
+        if let Ok(rec) = &rec {
+            assert!(!rec.complete, "{name}");
+            assert!(
+                rec.stopped_because
+                    .as_deref()
+                    .is_some_and(|w| w.contains("more than the file holds")),
+                "{name}: {:?}",
+                rec.stopped_because
+            );
+        }
+        visnav_fuzz::recording(&bytes);
+    }
+}

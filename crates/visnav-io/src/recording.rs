@@ -363,9 +363,19 @@ fn first_damaged_chunk(bytes: &[u8]) -> Option<Damage> {
     let mut at = mcap::MAGIC.len();
     while let (Some(&opcode), Some(len)) = (bytes.get(at), le_u64(bytes, at + 1)) {
         let content = at + HEADER;
-        let end = usize::try_from(len)
-            .ok()
-            .and_then(|l| content.checked_add(l))?;
+        // A length no file of this size can hold is damage, not a cut: the mcap reader
+        // overflows on it (`9 + len`, found by fuzzing, regressions/recording/).
+        let end = match usize::try_from(len).ok().and_then(|l| content.checked_add(l)) {
+            Some(end) if len <= bytes.len() as u64 => end,
+            _ => {
+                return Some(Damage {
+                    offset: at,
+                    reason: format!(
+                        "the record at byte {at} claims {len} bytes, more than the file holds"
+                    ),
+                });
+            }
+        };
         if end > bytes.len() {
             return None;
         }
