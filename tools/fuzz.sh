@@ -46,8 +46,9 @@ for t in "${targets[@]}"; do
     rm -rf "$out"
     # -V: stop after that many seconds; -t 1000+: an input over 1 s is a hang, not a crash,
     # and is skipped.
-    if ! cargo afl fuzz -V "$seconds" -t 1000+ -i "crates/visnav-fuzz/corpus/$t" -o "$out" \
-        -- "$bin" "$t" >"$out.log" 2>&1; then
+    # timeout: a bound on the bound, should afl-fuzz itself stall.
+    if ! timeout $((seconds + 180)) cargo afl fuzz -V "$seconds" -t 1000+ \
+        -i "crates/visnav-fuzz/corpus/$t" -o "$out" -- "$bin" "$t" >"$out.log" 2>&1; then
         echo "fuzz: afl-fuzz failed on $t:" >&2
         tail -30 "$out.log" >&2
         status=1

@@ -9,11 +9,12 @@ const XML: &str = include_str!("data/opencv/stereo.xml");
 const MIXED: &str = include_str!("data/opencv/mixed.yml");
 const ROS: &str = "image_width: 640\nimage_height: 480\ncamera_name: cam\ncamera_matrix:\n  rows: 3\n  cols: 3\n  data: [600, 0, 320, 0, 600, 240, 0, 0, 1]\ndistortion_model: plumb_bob\ndistortion_coefficients:\n  rows: 1\n  cols: 5\n  data: [0, 0, 0, 0, 0]\n";
 
-/// Runs every reader on the bytes; only the absence of a panic is checked.
+/// Runs every reader on the bytes; only the absence of a panic is checked. The readers take
+/// text: bytes that are not UTF-8 are replaced by U+FFFD (as a file read lossily would be), so
+/// every input reaches them; returning early on them tested almost nothing, since random
+/// bytes are rarely UTF-8.
 fn read_all(bytes: &[u8]) {
-    let Ok(text) = std::str::from_utf8(bytes) else {
-        return;
-    };
+    let text = &*String::from_utf8_lossy(bytes);
     if let Ok(doc) = filestorage::parse_named(text, Path::new("fuzz")) {
         let _ = visnav_io::camera_from_document(&doc);
         let _ = visnav_io::stereo_from_document(&doc);
