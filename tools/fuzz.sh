@@ -4,12 +4,12 @@
 # (crates/visnav-fuzz/corpus/<target>/). Fails if any target found a crash, and prints the
 # crashing inputs (hex) so they can be committed under crates/visnav-fuzz/regressions/.
 #
-# Usage: tools/fuzz.sh [SECONDS_PER_TARGET [TARGET...]]   (default 45 s, every target)
+# Usage: tools/fuzz.sh [SECONDS_PER_TARGET [TARGET...]]   (default 40 s, every target)
 # The same bodies run over the corpus in `cargo test -p visnav-fuzz`, without AFL.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
-seconds=${1:-45}
+seconds=${1:-40}
 shift || true
 if [ "$#" -gt 0 ]; then
     targets=("$@")

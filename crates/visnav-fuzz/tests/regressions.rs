@@ -63,3 +63,24 @@ fn a_record_length_past_the_file_is_damage_not_an_overflow() {
         visnav_fuzz::recording(&bytes);
     }
 }
+
+/// An attachment record whose name, media type and data lengths add up to more than the record
+/// made the mcap reader slice out of range (`slice index starts at 32 but ends at 28`): a
+/// panic in every build. Fixed in `visnav_io::recording`: such an attachment is damage.
+#[test]
+fn an_attachment_whose_lengths_overrun_it_is_damage_not_a_panic() {
+    for (name, bytes) in inputs("recording", "attachment-overruns") {
+        let rec = visnav_io::recording::parse_recording(&bytes, Path::new(&name));
+        if let Ok(rec) = &rec {
+            assert!(!rec.complete, "{name}");
+            assert!(
+                rec.stopped_because
+                    .as_deref()
+                    .is_some_and(|w| w.contains("attachment")),
+                "{name}: {:?}",
+                rec.stopped_because
+            );
+        }
+        visnav_fuzz::recording(&bytes);
+    }
+}

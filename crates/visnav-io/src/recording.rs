@@ -338,6 +338,27 @@ struct Damage {
     reason: String,
 }
 
+/// Whether the attachment record whose body is `bytes[content..end]` holds what its fields say:
+/// log and create times (8 + 8), name and media type (each a `u32` length and the bytes), the
+/// data length (`u64`), the data and a CRC (4).
+fn attachment_fits(bytes: &[u8], content: usize, end: usize) -> bool {
+    let string_end = |at: usize| -> Option<usize> {
+        let len = usize::try_from(le_u32(bytes, at)?).ok()?;
+        at.checked_add(4)?.checked_add(len)
+    };
+    let fits = || -> Option<bool> {
+        let name_end = string_end(content.checked_add(16)?)?;
+        let media_end = string_end(name_end)?;
+        let data_len = usize::try_from(le_u64(bytes, media_end)?).ok()?;
+        let crc_end = media_end
+            .checked_add(8)?
+            .checked_add(data_len)?
+            .checked_add(4)?;
+        Some(crc_end <= end)
+    };
+    fits().unwrap_or(false)
+}
+
 /// Little-endian `u64` at `at`, if the bytes are there.
 fn le_u64(bytes: &[u8], at: usize) -> Option<u64> {
     let b: [u8; 8] = bytes.get(at..at.checked_add(8)?)?.try_into().ok()?;
@@ -359,6 +380,7 @@ fn le_u32(bytes: &[u8], at: usize) -> Option<u32> {
 /// [`Recorder`]) are left to the reader.
 fn first_damaged_chunk(bytes: &[u8]) -> Option<Damage> {
     const CHUNK: u8 = 0x06;
+    const ATTACHMENT: u8 = 0x09;
     const HEADER: usize = 9;
     let mut at = mcap::MAGIC.len();
     while let (Some(&opcode), Some(len)) = (bytes.get(at), le_u64(bytes, at + 1)) {
@@ -378,6 +400,14 @@ fn first_damaged_chunk(bytes: &[u8]) -> Option<Damage> {
         };
         if end > bytes.len() {
             return None;
+        }
+        // The reader slices an attachment's body by its own lengths without checking them
+        // against the record (a panic, found by fuzzing, regressions/recording/).
+        if opcode == ATTACHMENT && !attachment_fits(bytes, content, end) {
+            return Some(Damage {
+                offset: at,
+                reason: format!("the attachment at byte {at} is damaged (its lengths overrun it)"),
+            });
         }
         if opcode == CHUNK {
             let damaged = |what: &str| Damage {
