@@ -24,7 +24,11 @@ fn gradient(width: u32, height: u32) -> anyhow::Result<Image<u8>> {
 
 fn image(dir: &Path, scratch: &Path) -> anyhow::Result<()> {
     let img = gradient(8, 6)?;
-    write(dir, "gray8x6.png", &visnav_image::encode_png_u8(&img.view())?)?;
+    write(
+        dir,
+        "gray8x6.png",
+        &visnav_image::encode_png_u8(&img.view())?,
+    )?;
     for ext in ["jpg", "pgm"] {
         let path = scratch.join(format!("seed.{ext}"));
         visnav_image::save_u8(&path, &img.view())?;
@@ -67,15 +71,27 @@ fn manifests(dir: &Path) -> anyhow::Result<()> {
 }
 
 fn markerboard(dir: &Path) -> anyhow::Result<()> {
-    write(dir, "blink.bin", &[0x80 | 63, 0xc0 | 40, 0b0001_0101, 0, 0b0010_1010])?;
-    write(dir, "every-kind.bin", &[0x00, 0x3f, 0x40, 0x7f, 0x80, 0xbf, 0xc0, 0xff])?;
+    write(
+        dir,
+        "blink.bin",
+        &[0x80 | 63, 0xc0 | 40, 0b0001_0101, 0, 0b0010_1010],
+    )?;
+    write(
+        dir,
+        "every-kind.bin",
+        &[0x00, 0x3f, 0x40, 0x7f, 0x80, 0xbf, 0xc0, 0xff],
+    )?;
     write(dir, "one.bin", &[0x15])
 }
 
 fn bus_packet(dir: &Path) -> anyhow::Result<()> {
-    let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("../visnav-bus/tests/golden/messages.txt");
+    let golden =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../visnav-bus/tests/golden/messages.txt");
     let text = std::fs::read_to_string(golden)?;
-    for line in text.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()) {
+    for line in text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+    {
         let fields: Vec<&str> = line.split_whitespace().collect();
         let (Some(kind), Some(hex)) = (fields.first(), fields.get(2)) else {
             continue;
@@ -106,7 +122,11 @@ fn recording(dir: &Path, scratch: &Path) -> anyhow::Result<()> {
     let bytes = std::fs::read(&path)?;
     write(dir, "three-messages.mcap", &bytes)?;
     // Cut short, as by a crash.
-    write(dir, "cut.mcap", bytes.get(..bytes.len() * 2 / 3).unwrap_or(&bytes))?;
+    write(
+        dir,
+        "cut.mcap",
+        bytes.get(..bytes.len() * 2 / 3).unwrap_or(&bytes),
+    )?;
     let empty = scratch.join("empty.mcap");
     Recorder::create(&empty, RecorderOptions::default())?.finish()?;
     write(dir, "empty.mcap", &std::fs::read(&empty)?)
@@ -173,7 +193,8 @@ fn fiducial(dir: &Path) -> anyhow::Result<()> {
         let mut pixels = vec![255u8; (width * width) as usize];
         for y in 0..side {
             for x in 0..side {
-                pixels[((y + quiet) * width + x + quiet) as usize] = marker[(y * side + x) as usize];
+                pixels[((y + quiet) * width + x + quiet) as usize] =
+                    marker[(y * side + x) as usize];
             }
         }
         let mut input = vec![index, width as u8];
@@ -217,7 +238,10 @@ fn chessboard(dir: &Path) -> anyhow::Result<()> {
         for y in 0..height {
             for x in 0..width {
                 let (bx, by) = (x.wrapping_sub(margin), y.wrapping_sub(margin));
-                if bx < (cols + 1) * square && by < (rows + 1) * square && (bx / square + by / square) % 2 == 0 {
+                if bx < (cols + 1) * square
+                    && by < (rows + 1) * square
+                    && (bx / square + by / square) % 2 == 0
+                {
                     pixels[(y * width + x) as usize] = 0;
                 }
             }

@@ -51,7 +51,11 @@ pub fn fiducial(data: &[u8]) {
     let second = detector.detect(&image.view()).ok();
     assert_eq!(first, second, "the detector kept state between frames");
     for d in first.iter().flatten() {
-        assert!((d.id as usize) < markers, "{name}: id {} of {markers}", d.id);
+        assert!(
+            (d.id as usize) < markers,
+            "{name}: id {} of {markers}",
+            d.id
+        );
         assert!(d.corners.iter().flatten().all(|v| v.is_finite()), "{d:?}");
     }
 }
@@ -96,7 +100,10 @@ pub fn led(data: &[u8]) {
         .cloned();
     assert_eq!(first, second, "differential: the detector kept state");
     for blob in first.iter().flat_map(|d| &d.blobs) {
-        assert!(in_frame(&blob.centroid_px), "differential: {blob:?} in {w}x{h}");
+        assert!(
+            in_frame(&blob.centroid_px),
+            "differential: {blob:?} in {w}x{h}"
+        );
     }
     let first = detector.detect_ir(&on.view()).ok().cloned();
     let second = detector.detect_ir(&on.view()).ok().cloned();

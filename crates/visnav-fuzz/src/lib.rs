@@ -23,9 +23,7 @@ mod detectors;
 mod readers;
 
 pub use detectors::{chessboard, fiducial, led};
-pub use readers::{
-    bus_packet, calibration, image, manifests, markerboard, mavlink, recording,
-};
+pub use readers::{bus_packet, calibration, image, manifests, markerboard, mavlink, recording};
 
 /// A fuzz target: its name (the corpus folder and the harness's argument) and its body.
 #[derive(Debug, Clone, Copy)]

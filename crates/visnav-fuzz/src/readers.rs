@@ -136,7 +136,10 @@ pub fn markerboard(data: &[u8]) {
     for position in (0..3).filter_map(MarkerPosition::from_index) {
         for ring in [Ring::Inner, Ring::Outer] {
             let level = state.led_level(position, ring);
-            assert!((0.0..=1.0).contains(&level), "{position:?} {ring:?}: {level}");
+            assert!(
+                (0.0..=1.0).contains(&level),
+                "{position:?} {ring:?}: {level}"
+            );
         }
     }
 }
@@ -150,7 +153,11 @@ pub fn markerboard(data: &[u8]) {
 pub fn bus_packet(data: &[u8]) {
     let _ = visnav_bus::decode(data);
     if let Ok((_, used)) = visnav_bus::decode_prefix(data) {
-        assert!(used <= data.len(), "decode_prefix took {used} of {} bytes", data.len());
+        assert!(
+            used <= data.len(),
+            "decode_prefix took {used} of {} bytes",
+            data.len()
+        );
     }
     let mut input = Input::new(data);
     let kind = input.u8();

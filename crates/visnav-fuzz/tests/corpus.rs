@@ -28,7 +28,12 @@ fn run(folder: &str, min_per_target: usize) {
         for file in &files {
             let bytes = std::fs::read(file).unwrap();
             let result = std::panic::catch_unwind(|| (target.body)(&bytes));
-            assert!(result.is_ok(), "{} panicked on {}", target.name, file.display());
+            assert!(
+                result.is_ok(),
+                "{} panicked on {}",
+                target.name,
+                file.display()
+            );
         }
     }
 }
@@ -46,7 +51,10 @@ fn every_target_has_a_body_and_a_corpus_folder() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     folders.sort();
-    let mut names: Vec<String> = visnav_fuzz::TARGETS.iter().map(|t| t.name.to_owned()).collect();
+    let mut names: Vec<String> = visnav_fuzz::TARGETS
+        .iter()
+        .map(|t| t.name.to_owned())
+        .collect();
     names.sort();
     assert_eq!(folders, names);
 }

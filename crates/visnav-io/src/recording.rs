@@ -387,7 +387,10 @@ fn first_damaged_chunk(bytes: &[u8]) -> Option<Damage> {
         let content = at + HEADER;
         // A length no file of this size can hold is damage, not a cut: the mcap reader
         // overflows on it (`9 + len`, found by fuzzing, regressions/recording/).
-        let end = match usize::try_from(len).ok().and_then(|l| content.checked_add(l)) {
+        let end = match usize::try_from(len)
+            .ok()
+            .and_then(|l| content.checked_add(l))
+        {
             Some(end) if len <= bytes.len() as u64 => end,
             _ => {
                 return Some(Damage {

@@ -40,7 +40,12 @@ fn good_image() -> PathBuf {
 /// every `expected` fragment, no panic, and no cause said twice. Returns that line.
 fn one_error_line(out: &Output, expected: &[&str]) -> String {
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "status {:?}: {stderr}", out.status);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "status {:?}: {stderr}",
+        out.status
+    );
     assert!(!stderr.contains("panicked"), "{stderr}");
     let lines: Vec<&str> = stderr.lines().collect();
     assert_eq!(lines.len(), 1, "not one line on stderr: {stderr}");
@@ -60,7 +65,10 @@ fn said_once(text: &str) {
         "os error",
         "Permission denied",
     ] {
-        assert!(text.matches(cause).count() <= 1, "{cause:?} twice in {text:?}");
+        assert!(
+            text.matches(cause).count() <= 1,
+            "{cause:?} twice in {text:?}"
+        );
     }
     // More generally: no ": "-separated part of the chain appears twice.
     let parts: Vec<&str> = text.split(": ").filter(|p| p.len() > 8).collect();
@@ -85,10 +93,20 @@ fn a_missing_calibration_file_is_one_line_with_the_os_reason_once() {
 
 #[test]
 fn a_missing_image_is_its_own_error_line_and_the_run_fails() {
-    let out = visnav(&["detect", "--dict", "DICT_6X6_250", "--jsonl", "/nonexistent/a.jpg"]);
+    let out = visnav(&[
+        "detect",
+        "--dict",
+        "DICT_6X6_250",
+        "--jsonl",
+        "/nonexistent/a.jpg",
+    ]);
     one_error_line(
         &out,
-        &["1 of 1 images failed", "/nonexistent/a.jpg", "No such file or directory"],
+        &[
+            "1 of 1 images failed",
+            "/nonexistent/a.jpg",
+            "No such file or directory",
+        ],
     );
     let lines = stdout_lines(&out);
     assert_eq!(lines.len(), 1);
@@ -102,7 +120,9 @@ fn a_missing_image_is_its_own_error_line_and_the_run_fails() {
 fn detect_jsonl_keeps_going_past_a_corrupt_jpeg_and_fails_at_the_end() {
     let dir = tmp("corrupt");
     // A JPEG that starts right (SOI, APP0) and then is noise.
-    let mut bytes = vec![0xff, 0xd8, 0xff, 0xe0, 0x00, 0x10, b'J', b'F', b'I', b'F', 0];
+    let mut bytes = vec![
+        0xff, 0xd8, 0xff, 0xe0, 0x00, 0x10, b'J', b'F', b'I', b'F', 0,
+    ];
     bytes.extend((0..2000u32).map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8));
     let bad = dir.join("bad.jpg");
     std::fs::write(&bad, &bytes).unwrap();
@@ -126,7 +146,12 @@ fn detect_jsonl_keeps_going_past_a_corrupt_jpeg_and_fails_at_the_end() {
     }
     assert_eq!(lines[1]["file"], good.to_str().unwrap());
     assert!(lines[1].get("error").is_none());
-    assert_eq!(lines[1]["markers"].as_array().unwrap().len(), 6, "{}", lines[1]);
+    assert_eq!(
+        lines[1]["markers"].as_array().unwrap().len(),
+        6,
+        "{}",
+        lines[1]
+    );
 }
 
 #[test]
@@ -151,7 +176,10 @@ fn an_image_of_another_size_than_the_calibration_is_refused_not_posed() {
         "--jsonl",
         good.to_str().unwrap(),
     ]);
-    one_error_line(&out, &["1 of 1 images failed", "the camera calibration 320x240"]);
+    one_error_line(
+        &out,
+        &["1 of 1 images failed", "the camera calibration 320x240"],
+    );
     let lines = stdout_lines(&out);
     assert_eq!(lines.len(), 1);
     assert!(
@@ -169,7 +197,10 @@ fn an_empty_dictionary_is_one_line_before_any_image() {
     let dir = tmp("dict");
     let cases = [
         ("empty.yml", ""),
-        ("no-markers.yml", "%YAML:1.0\n---\nnmarkers: 0\nmarkersize: 6\n"),
+        (
+            "no-markers.yml",
+            "%YAML:1.0\n---\nnmarkers: 0\nmarkersize: 6\n",
+        ),
     ];
     for (name, text) in cases {
         let path = dir.join(name);
@@ -183,7 +214,11 @@ fn an_empty_dictionary_is_one_line_before_any_image() {
             good.to_str().unwrap(),
         ]);
         one_error_line(&out, &[name]);
-        assert!(out.stdout.is_empty(), "{name}: {}", String::from_utf8_lossy(&out.stdout));
+        assert!(
+            out.stdout.is_empty(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stdout)
+        );
     }
     // An unknown predefined name, not a file either.
     let out = visnav(&["detect", "--dict", "DICT_NOPE", "--jsonl", "x.jpg"]);

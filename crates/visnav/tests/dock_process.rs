@@ -181,7 +181,10 @@ fn jets_go_off_when_the_vision_process_is_killed() {
     let stale = |issued: u64| {
         newest_fix(issued).is_none_or(|tov| issued.saturating_sub(tov) > FIX_TIMEOUT_NS + 1_000)
     };
-    let fired_stale = commands.iter().filter(|(t, stop)| stale(*t) && !stop).count();
+    let fired_stale = commands
+        .iter()
+        .filter(|(t, stop)| stale(*t) && !stop)
+        .count();
     assert_eq!(fired_stale, 0, "jet commands issued on a stale fix");
     let last = fixes
         .iter()
@@ -193,7 +196,10 @@ fn jets_go_off_when_the_vision_process_is_killed() {
         .iter()
         .find(|(t, _)| *t > last + FIX_TIMEOUT_NS + 1_000)
         .expect("commands after the last fix went stale");
-    assert!(first_stale.1, "the first command after the fix went stale was not a stop");
+    assert!(
+        first_stale.1,
+        "the first command after the fix went stale was not a stop"
+    );
     eprintln!(
         "jets off {stop_delay_s:.2} s after the vision process was killed, {:.3} s after the \
          last fix's time of validity",

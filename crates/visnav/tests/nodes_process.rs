@@ -333,11 +333,57 @@ fn lander_killed_and_restarted_and_a_flood_the_rover_stops_resumes_and_loses_not
         );
     }
 
-    // The flood: counted, bounded.
+    // The flood: counted, bounded. 3000 junk packets and 3000 Telemetry packets went to the
+    // fix topic; the rover's subscriber keeps 64 packets (node.rs), so some are dropped
+    // unseen, and only the junk is malformed.
+    let rejected = rover_stats["rejected"].as_u64().unwrap();
+    assert!((1..=3000).contains(&rejected), "{rover_stats}");
+    let rec = read_recording(&rover_file).unwrap();
+    let last_health = recorded_outputs(&rec)
+        .unwrap()
+        .into_iter()
+        .filter_map(|(_, o)| match o.message {
+            Message::Health(h) if o.topic == topics::ROVER_HEALTH => Some(h),
+            _ => None,
+        })
+        .last()
+        .expect("the rover's health reports");
+    // Every Telemetry packet that reached the rover on the fix topic is in its recording, and
+    // with the ones it knows it missed (gaps in node 99's sequence) there are at most 3000.
+    let foreign = recorded_inputs(&rec)
+        .unwrap()
+        .into_iter()
+        .filter(|(_, i)| {
+            matches!(
+                i,
+                Input::Message {
+                    topic,
+                    message: Message::Telemetry(_),
+                    ..
+                } if topic == topics::FIX
+            )
+        })
+        .count() as u64;
+    let missed = rover_stats["missed"].as_u64().unwrap();
     assert!(
-        rover_stats["rejected"].as_u64().unwrap() > 0,
-        "{rover_stats}"
+        foreign >= 1,
+        "no Telemetry reached the rover: {rover_stats}"
     );
+    assert!(
+        foreign <= 3000,
+        "{foreign} Telemetry packets from 3000 sent"
+    );
+    let refused = rover_stats["refused"].as_u64().unwrap();
+    eprintln!(
+        "flood: {rejected} junk packets rejected, {foreign} Telemetry packets delivered on the \
+         fix topic, {refused} inputs refused, {missed} packets known missed, of 3000 + 3000 \
+         sent; the rover's last health: {} refused",
+        last_health.packets_rejected
+    );
+    // Every Telemetry packet on the fix topic was refused by the rover, and counted in its
+    // health as in the process's counters.
+    assert_eq!(refused, foreign, "{rover_stats}");
+    assert_eq!(last_health.packets_rejected, refused, "{last_health:?}");
     assert!(
         rss_after < rss_before + 30_000,
         "rover memory grew from {rss_before} kB to {rss_after} kB"

@@ -6,11 +6,11 @@
 
 use super::config::MavlinkConfig;
 use super::frames::{NedPose, VehiclePose, visnav_pose_from_ned, yaw_rate_from_ned};
-use mavlink::error::MessageReadError;
-use mavlink::{MAVLinkMessageRaw, MavHeader, MavlinkReader, Message};
 use mavlink::dialects::common::{
     MavAutopilot, MavCmd, MavMessage, MavModeFlag, MavResult, MavState, MavType,
 };
+use mavlink::error::MessageReadError;
+use mavlink::{MAVLinkMessageRaw, MavHeader, MavlinkReader, Message};
 use std::collections::VecDeque;
 use std::time::{Duration, Instant};
 

@@ -73,7 +73,10 @@ mod tests {
             .unwrap_err();
         let text = error_text(&err);
         assert_eq!(text.matches("entity not found").count(), 1, "{text}");
-        assert!(text.starts_with("reading image a.png: I/O error on a.png: "), "{text}");
+        assert!(
+            text.starts_with("reading image a.png: I/O error on a.png: "),
+            "{text}"
+        );
         // The plain chain says it twice: what this function is for.
         assert_eq!(format!("{err:#}").matches("entity not found").count(), 2);
     }
