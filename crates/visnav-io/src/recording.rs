@@ -287,7 +287,7 @@ pub fn parse_recording(bytes: &[u8], path: &Path) -> Result<Recording, Recording
     let mut stopped_because = None;
     // The mcap reader panics (an integer underflow) on a chunk whose records overrun it, so
     // such a chunk and what follows are cut off here and reported as damage.
-    let readable = match first_damaged_chunk(&bytes) {
+    let readable = match first_damaged_chunk(bytes) {
         Some(damage) => {
             complete = false;
             stopped_because = Some(damage.reason);
