@@ -15,14 +15,14 @@ use crate::Input;
 /// Invariant: an 8-bit image that decodes, encoded as PNG and decoded again, is the same image.
 pub fn image(data: &[u8]) {
     let name = Path::new("fuzz");
-    if let Ok(img) = visnav_image::decode_u8(data, name) {
-        if let Ok(png) = visnav_image::encode_png_u8(&img.view()) {
-            let again = visnav_image::decode_u8(&png, name);
-            assert!(
-                again.as_ref().is_ok_and(|a| *a == img),
-                "PNG round trip changed the image: {again:?}"
-            );
-        }
+    if let Ok(img) = visnav_image::decode_u8(data, name)
+        && let Ok(png) = visnav_image::encode_png_u8(&img.view())
+    {
+        let again = visnav_image::decode_u8(&png, name);
+        assert!(
+            again.as_ref().is_ok_and(|a| *a == img),
+            "PNG round trip changed the image: {again:?}"
+        );
     }
     let _ = visnav_image::decode_u16(data, name);
     let _ = visnav_image::decode_gray_u8(data, name);
@@ -100,14 +100,14 @@ pub fn manifests(data: &[u8]) {
     let text = String::from_utf8_lossy(data);
     let _ = SetsManifest::parse(&text, Path::new("dir/sets.json"));
     let _ = SequenceManifest::parse(&text, Path::new("dir/sequence.json"));
-    if let Ok(scenario) = visnav_sim::scenario::Scenario::from_json(&text) {
-        if let Ok(json) = serde_json::to_string(&scenario) {
-            let again = visnav_sim::scenario::Scenario::from_json(&json);
-            assert!(
-                again.as_ref().is_ok_and(|a| *a == scenario),
-                "scenario JSON round trip changed it:\n{json}\n{again:?}"
-            );
-        }
+    if let Ok(scenario) = visnav_sim::scenario::Scenario::from_json(&text)
+        && let Ok(json) = serde_json::to_string(&scenario)
+    {
+        let again = visnav_sim::scenario::Scenario::from_json(&json);
+        assert!(
+            again.as_ref().is_ok_and(|a| *a == scenario),
+            "scenario JSON round trip changed it:\n{json}\n{again:?}"
+        );
     }
 }
 

@@ -1,6 +1,12 @@
 //! Every fuzz body over its committed corpus and over the input of every crash found so far,
 //! so that every machine checks what the fuzzer checks (without the fuzzer).
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::panic,
+    reason = "test helpers outside #[test] functions"
+)]
+
 use std::path::{Path, PathBuf};
 
 fn inputs(dir: &Path) -> Vec<PathBuf> {

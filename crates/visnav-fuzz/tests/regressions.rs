@@ -1,6 +1,12 @@
 //! Every crash the fuzzers found, as the input that caused it (`regressions/<target>/`), each
 //! in a test named after the bug. A new crash: commit its input there and add a test here.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::panic,
+    reason = "test helpers outside #[test] functions"
+)]
+
 use std::path::Path;
 
 fn inputs(target: &str, prefix: &str) -> Vec<(String, Vec<u8>)> {

@@ -346,7 +346,7 @@ fn lander_killed_and_restarted_and_a_flood_the_rover_stops_resumes_and_loses_not
             Message::Health(h) if o.topic == topics::ROVER_HEALTH => Some(h),
             _ => None,
         })
-        .last()
+        .next_back()
         .expect("the rover's health reports");
     // Every Telemetry packet that reached the rover on the fix topic is in its recording, and
     // with the ones it knows it missed (gaps in node 99's sequence) there are at most 3000.
