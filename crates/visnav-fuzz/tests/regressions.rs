@@ -90,3 +90,16 @@ fn an_attachment_whose_lengths_overrun_it_is_damage_not_a_panic() {
         visnav_fuzz::recording(&bytes);
     }
 }
+
+/// A chunk cut by the end of the file made the mcap reader's chunk reader underflow
+/// (`attempt to subtract with overflow`). Fixed in `visnav_io::recording`: the file is read up
+/// to that chunk, and the cut is the reason it stopped.
+#[test]
+fn a_chunk_cut_by_the_end_of_the_file_is_a_cut_not_an_underflow() {
+    for (name, bytes) in inputs("recording", "chunk-cut-short") {
+        if let Ok(rec) = visnav_io::recording::parse_recording(&bytes, Path::new(&name)) {
+            assert!(!rec.complete, "{name}");
+        }
+        visnav_fuzz::recording(&bytes);
+    }
+}

@@ -402,6 +402,15 @@ fn first_damaged_chunk(bytes: &[u8]) -> Option<Damage> {
             }
         };
         if end > bytes.len() {
+            // A chunk cut by the end of the file: the reader underflows on its records
+            // (found by fuzzing, regressions/recording/), and none of its messages can be
+            // read anyway, so the file ends before it.
+            if opcode == CHUNK {
+                return Some(Damage {
+                    offset: at,
+                    reason: format!("the file ends inside the chunk at byte {at} (cut short)"),
+                });
+            }
             return None;
         }
         // The reader slices an attachment's body by its own lengths without checking them
