@@ -270,6 +270,15 @@ pub fn read_recording(path: impl AsRef<Path>) -> Result<Recording, RecordingErro
         path: path.to_path_buf(),
         source,
     })?;
+    parse_recording(&bytes, path)
+}
+
+/// [`read_recording`] on the bytes of a recording already in memory; `path` only names them in
+/// errors.
+///
+/// # Errors
+/// [`RecordingError::Mcap`] for bytes that are not an MCAP file.
+pub fn parse_recording(bytes: &[u8], path: &Path) -> Result<Recording, RecordingError> {
     if bytes.len() < 8 || &bytes[..8] != mcap::MAGIC {
         return Err(mcap_err(path, "not an MCAP file (no magic at the start)"));
     }
@@ -278,13 +287,13 @@ pub fn read_recording(path: impl AsRef<Path>) -> Result<Recording, RecordingErro
     let mut stopped_because = None;
     // The mcap reader panics (an integer underflow) on a chunk whose records overrun it, so
     // such a chunk and what follows are cut off here and reported as damage.
-    let readable = match first_damaged_chunk(&bytes) {
+    let readable = match first_damaged_chunk(bytes) {
         Some(damage) => {
             complete = false;
             stopped_because = Some(damage.reason);
-            bytes.get(..damage.offset).unwrap_or(&bytes)
+            bytes.get(..damage.offset).unwrap_or(bytes)
         }
-        None => &bytes[..],
+        None => bytes,
     };
     // MessageStream reads linearly and needs no summary, so a truncated file yields what
     // precedes the cut. For a complete file it also validates the end.
@@ -329,6 +338,27 @@ struct Damage {
     reason: String,
 }
 
+/// Whether the attachment record whose body is `bytes[content..end]` holds what its fields say:
+/// log and create times (8 + 8), name and media type (each a `u32` length and the bytes), the
+/// data length (`u64`), the data and a CRC (4).
+fn attachment_fits(bytes: &[u8], content: usize, end: usize) -> bool {
+    let string_end = |at: usize| -> Option<usize> {
+        let len = usize::try_from(le_u32(bytes, at)?).ok()?;
+        at.checked_add(4)?.checked_add(len)
+    };
+    let fits = || -> Option<bool> {
+        let name_end = string_end(content.checked_add(16)?)?;
+        let media_end = string_end(name_end)?;
+        let data_len = usize::try_from(le_u64(bytes, media_end)?).ok()?;
+        let crc_end = media_end
+            .checked_add(8)?
+            .checked_add(data_len)?
+            .checked_add(4)?;
+        Some(crc_end <= end)
+    };
+    fits().unwrap_or(false)
+}
+
 /// Little-endian `u64` at `at`, if the bytes are there.
 fn le_u64(bytes: &[u8], at: usize) -> Option<u64> {
     let b: [u8; 8] = bytes.get(at..at.checked_add(8)?)?.try_into().ok()?;
@@ -350,15 +380,46 @@ fn le_u32(bytes: &[u8], at: usize) -> Option<u32> {
 /// [`Recorder`]) are left to the reader.
 fn first_damaged_chunk(bytes: &[u8]) -> Option<Damage> {
     const CHUNK: u8 = 0x06;
+    const ATTACHMENT: u8 = 0x09;
     const HEADER: usize = 9;
     let mut at = mcap::MAGIC.len();
     while let (Some(&opcode), Some(len)) = (bytes.get(at), le_u64(bytes, at + 1)) {
         let content = at + HEADER;
-        let end = usize::try_from(len)
+        // A length no file of this size can hold is damage, not a cut: the mcap reader
+        // overflows on it (`9 + len`, found by fuzzing, regressions/recording/).
+        let end = match usize::try_from(len)
             .ok()
-            .and_then(|l| content.checked_add(l))?;
+            .and_then(|l| content.checked_add(l))
+        {
+            Some(end) if len <= bytes.len() as u64 => end,
+            _ => {
+                return Some(Damage {
+                    offset: at,
+                    reason: format!(
+                        "the record at byte {at} claims {len} bytes, more than the file holds"
+                    ),
+                });
+            }
+        };
         if end > bytes.len() {
+            // A chunk cut by the end of the file: the reader underflows on its records
+            // (found by fuzzing, regressions/recording/), and none of its messages can be
+            // read anyway, so the file ends before it.
+            if opcode == CHUNK {
+                return Some(Damage {
+                    offset: at,
+                    reason: format!("the file ends inside the chunk at byte {at} (cut short)"),
+                });
+            }
             return None;
+        }
+        // The reader slices an attachment's body by its own lengths without checking them
+        // against the record (a panic, found by fuzzing, regressions/recording/).
+        if opcode == ATTACHMENT && !attachment_fits(bytes, content, end) {
+            return Some(Damage {
+                offset: at,
+                reason: format!("the attachment at byte {at} is damaged (its lengths overrun it)"),
+            });
         }
         if opcode == CHUNK {
             let damaged = |what: &str| Damage {
