@@ -135,6 +135,7 @@ pub fn health() -> Health {
         packets_received: 118,
         packets_dropped: 1,
         packets_rejected: 2,
+        packets_unauthorized: 3,
         detail: "last fix 1.2 s old".to_owned(),
     }
 }

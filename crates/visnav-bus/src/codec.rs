@@ -6,7 +6,7 @@
 //! ```text
 //! offset  size  field
 //!      0     2  magic, the ASCII bytes "VN" (0x56 0x4E)
-//!      2     1  format version, FORMAT_VERSION (1)
+//!      2     1  format version, FORMAT_VERSION (2)
 //!      3     1  message kind (MessageKind as u8)
 //!      4     4  sequence number, u32, the sender's count of packets it sent
 //!      8     2  sender's node id, u16
@@ -40,7 +40,7 @@ use crate::messages::Message;
 /// The magic bytes every packet starts with, ASCII "VN".
 pub const MAGIC: [u8; 2] = *b"VN";
 /// The format version this crate writes and the only one it reads.
-pub const FORMAT_VERSION: u8 = 1;
+pub const FORMAT_VERSION: u8 = 2;
 /// Bytes before the payload.
 pub const HEADER_LEN: usize = 14;
 /// Bytes after the payload (the CRC).

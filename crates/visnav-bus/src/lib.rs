@@ -67,6 +67,8 @@ pub mod codec;
 pub mod crc32;
 pub mod messages;
 pub mod node;
+#[cfg(feature = "zenoh")]
+pub mod security;
 mod stats;
 #[cfg(feature = "zenoh")]
 pub mod transport;

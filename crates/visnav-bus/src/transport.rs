@@ -61,6 +61,10 @@ pub struct BusConfig {
     pub connect: Vec<String>,
     /// Multicast scouting (automatic discovery on a LAN).
     pub multicast_scouting: bool,
+    /// A Zenoh configuration file (JSON5) to start from: credentials and access control
+    /// ([`crate::security`]) or any other Zenoh setting. The fields above override its mode,
+    /// endpoints and scouting.
+    pub zenoh_config: Option<std::path::PathBuf>,
 }
 
 impl Default for BusConfig {
@@ -71,6 +75,7 @@ impl Default for BusConfig {
             listen: vec![],
             connect: vec![],
             multicast_scouting: true,
+            zenoh_config: None,
         }
     }
 }
@@ -87,6 +92,7 @@ impl BusConfig {
                 .map(|p| format!("tcp/127.0.0.1:{p}"))
                 .collect(),
             multicast_scouting: false,
+            zenoh_config: None,
         }
     }
 
@@ -97,12 +103,40 @@ impl BusConfig {
             listen: vec![],
             connect: vec![router.to_owned()],
             multicast_scouting: false,
+            zenoh_config: None,
+        }
+    }
+
+    /// The same, starting from the Zenoh configuration file `path` (a role's file of a
+    /// [`crate::security::CredentialSet`], for one).
+    pub fn with_zenoh_config(self, path: impl Into<std::path::PathBuf>) -> Self {
+        Self {
+            zenoh_config: Some(path.into()),
+            ..self
         }
     }
 
     fn zenoh(&self) -> Result<zenoh::Config, BusError> {
-        let mut c = zenoh::Config::default();
-        let json = |v: &Vec<String>| serde_json::to_string(v).map_err(zerr);
+        let mut c = match &self.zenoh_config {
+            None => zenoh::Config::default(),
+            Some(path) => zenoh::Config::from_file(path).map_err(|e| {
+                BusError::Zenoh(format!("reading the configuration {}: {e}", path.display()))
+            })?,
+        };
+        // A secured bus (its file names a certificate authority) runs on TLS links only: the
+        // same host and port, `tls/` for `tcp/` (and for `udp/`: TLS needs a stream).
+        let tls = c
+            .get_json("transport/link/tls/root_ca_certificate")
+            .is_ok_and(|v| v != "null");
+        let scheme = |v: &Vec<String>| -> Vec<String> {
+            v.iter()
+                .map(|e| match e.split_once('/') {
+                    Some(("tcp" | "udp", rest)) if tls => format!("tls/{rest}"),
+                    _ => e.clone(),
+                })
+                .collect()
+        };
+        let json = |v: &Vec<String>| serde_json::to_string(&scheme(v)).map_err(zerr);
         c.insert_json5("mode", &format!("\"{}\"", self.mode))
             .map_err(zerr)?;
         c.insert_json5("listen/endpoints", &json(&self.listen)?)
@@ -153,6 +187,12 @@ impl Bus {
     /// This node's id.
     pub fn node(&self) -> NodeId {
         self.node
+    }
+
+    /// How many peers this session has a link with now (a node of a secured bus that lacks
+    /// credentials has none).
+    pub fn peer_count(&self) -> usize {
+        self.session.info().peers_zid().wait().count()
     }
 
     /// A publisher on `key`.
@@ -427,6 +467,7 @@ impl crate::node::Transport for ZenohTransport {
         crate::node::TransportLosses {
             rejected: s.rejected,
             missed: s.missed,
+            unauthorized: crate::security::refused_publications(),
         }
     }
 }

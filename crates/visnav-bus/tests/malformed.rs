@@ -122,9 +122,15 @@ fn foreign_and_future_packets() {
         Err(DecodeError::BadMagic { .. })
     ));
     // A newer format version, and a kind this build does not know, both in well-formed packets.
+    let newer = FORMAT_VERSION + 1;
     assert_eq!(
-        decode_checked(&mut stats, &packet(2, 3, &pose)),
-        Err(DecodeError::UnsupportedVersion { version: 2 })
+        decode_checked(&mut stats, &packet(newer, 3, &pose)),
+        Err(DecodeError::UnsupportedVersion { version: newer })
+    );
+    // And the format before this one (Health without `packets_unauthorized`).
+    assert_eq!(
+        decode_checked(&mut stats, &packet(1, 3, &pose)),
+        Err(DecodeError::UnsupportedVersion { version: 1 })
     );
     let unknown = MessageKind::ALL.len() as u8 + 1;
     for kind in [0u8, unknown, 200, 255] {
@@ -135,7 +141,7 @@ fn foreign_and_future_packets() {
     }
     // A payload of the wrong kind: a pose fix's bytes labelled as odometry.
     assert!(decode_checked(&mut stats, &packet(FORMAT_VERSION, 4, &pose)).is_err());
-    assert_eq!(stats.unsupported_version, 1);
+    assert_eq!(stats.unsupported_version, 2);
     assert_eq!(stats.unknown_kind, 4);
     assert_eq!(stats.bad_magic, 2);
     assert_eq!(stats.accepted, 0);
@@ -228,7 +234,7 @@ fn forbidden_values_are_named() {
 
     // Text that is not UTF-8, or holds a control character.
     let mut health = payload_of(&canonical::health().into());
-    let text_at = 8 + 1 + 1 + 4 * 8 + 1;
+    let text_at = 8 + 1 + 1 + 5 * 8 + 1;
     health[text_at] = 0xFF;
     assert_eq!(
         decode(&packet(FORMAT_VERSION, 8, &health)),

@@ -7,7 +7,9 @@ mod cmd;
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
-use tracing_subscriber::EnvFilter;
+use tracing_subscriber::layer::SubscriberExt as _;
+use tracing_subscriber::util::SubscriberInitExt as _;
+use tracing_subscriber::{EnvFilter, Layer as _};
 
 /// Vision-based navigation for robotic vehicles: lander, dock, follow and approach missions.
 #[derive(Debug, Parser)]
@@ -54,6 +56,10 @@ enum Command {
     /// Run one of the missions' nodes (lander: ground, lander, rover; dock: dock-sensor,
     /// dock-control) as a process over Zenoh.
     Node(cmd::node::Args),
+    /// The bus: `visnav bus credentials` makes a development credential set for the secured
+    /// bus (Zenoh authentication and access control, a configuration file per role).
+    #[command(subcommand)]
+    Bus(cmd::bus::Command),
     /// Feed a node recording (MCAP) back through its node and check it sends the same.
     Replay(cmd::replay::Args),
     /// The simulator: render a scenario's camera images with exact ground truth.
@@ -95,6 +101,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Lander(command) => cmd::lander::run(command),
         Command::Localize(command) => cmd::localize::run(command),
         Command::Node(args) => cmd::node::run(&args),
+        Command::Bus(command) => cmd::bus::run(command),
         Command::Replay(args) => cmd::replay::run(&args),
         Command::Track(args) => cmd::track::run(&args),
         Command::Eval(command) => cmd::track::run_eval(command),
@@ -111,9 +118,14 @@ fn init_logging(verbose: u8) {
         _ => "trace",
     };
     let filter = EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new(default));
-    tracing_subscriber::fmt()
-        .with_env_filter(filter)
+    let log = tracing_subscriber::fmt::layer()
         .with_writer(std::io::stderr)
         .with_target(false)
-        .init();
+        .with_filter(filter);
+    let registry = tracing_subscriber::registry().with(log);
+    // The secured bus's refusals are counted from Zenoh's access-control decisions, whatever
+    // the log level (the counter's own filter enables only that target).
+    #[cfg(feature = "zenoh")]
+    let registry = registry.with(visnav_bus::security::RefusalCounter::layer());
+    registry.init();
 }

@@ -49,7 +49,8 @@ wire_enum! {
 /// A node's state and counters, sent periodically.
 ///
 /// Wire layout: `time_ns u64, state u8, reason u8, packets_sent u64, packets_received u64,
-/// packets_dropped u64, packets_rejected u64, detail (u8 length, UTF-8)`.
+/// packets_dropped u64, packets_rejected u64, packets_unauthorized u64, detail (u8 length,
+/// UTF-8)`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Health {
     /// When it was reported, ns.
@@ -66,6 +67,10 @@ pub struct Health {
     pub packets_dropped: u64,
     /// Frames it rejected on decoding ([`crate::DecodeStats::rejected`]).
     pub packets_rejected: u64,
+    /// Packets its process's transport refused because the sender's role may not publish
+    /// them (the bus's access control; 0 on an open bus). Filled in by the runtime when the
+    /// report is published, so a recording holds the node's own report with 0 here.
+    pub packets_unauthorized: u64,
     /// A human-readable line, at most [`MAX_DETAIL_BYTES`] bytes, no control characters.
     pub detail: String,
 }
@@ -86,6 +91,7 @@ impl Wire for Health {
         w.u64(self.packets_received);
         w.u64(self.packets_dropped);
         w.u64(self.packets_rejected);
+        w.u64(self.packets_unauthorized);
         w.text(&self.detail);
     }
 
@@ -98,6 +104,7 @@ impl Wire for Health {
             packets_received: r.u64()?,
             packets_dropped: r.u64()?,
             packets_rejected: r.u64()?,
+            packets_unauthorized: r.u64()?,
             detail: r.text("detail")?,
         })
     }

@@ -121,6 +121,7 @@ impl Bookkeeping {
                         packets_received: self.counts.received,
                         packets_dropped: 0,
                         packets_rejected: self.counts.refused,
+                        packets_unauthorized: 0,
                         detail: wire_detail(&status.detail),
                     }),
                 ));

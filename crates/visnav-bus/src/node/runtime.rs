@@ -37,6 +37,8 @@ pub struct TransportLosses {
     pub rejected: u64,
     /// Packets known lost (its bounded queues overflowed, or sequence gaps).
     pub missed: u64,
+    /// Packets refused by the bus's access control: their sender's role may not publish them.
+    pub unauthorized: u64,
 }
 
 /// What can stop a runtime.
@@ -84,6 +86,8 @@ pub struct RuntimeStats {
     pub rejected: u64,
     /// Packets the transport knows it lost (its bounded queues overflowed, or the network).
     pub missed: u64,
+    /// Packets the transport's access control refused (a sender of the wrong role).
+    pub unauthorized: u64,
 }
 
 /// The most deliveries one event may cause (a guard against nodes answering each other in a
@@ -210,7 +214,8 @@ impl Runtime {
         let mut s = self.stats;
         if let Some(t) = self.transport.as_ref() {
             let losses = t.losses();
-            (s.rejected, s.missed) = (losses.rejected, losses.missed);
+            (s.rejected, s.missed, s.unauthorized) =
+                (losses.rejected, losses.missed, losses.unauthorized);
         }
         s
     }
@@ -291,13 +296,17 @@ impl Runtime {
     /// Delivers everything queued (and what that sets off) at `now_ns`.
     fn drain<O: FnMut(u64, &str, &Message)>(&mut self, now_ns: u64, observe: &mut O) {
         let mut delivered = 0usize;
-        while let Some((origin, output)) = self.queue.pop_front() {
+        while let Some((origin, mut output)) = self.queue.pop_front() {
             delivered += 1;
             if delivered > MAX_CASCADE {
                 self.stats.cascade_drops += 1 + self.queue.len() as u64;
                 self.queue.clear();
                 tracing::warn!("runtime: more than {MAX_CASCADE} deliveries for one event");
                 break;
+            }
+            // The transport's refusals belong to the process, not to the node's own logic.
+            if let (Message::Health(h), Some(t)) = (&mut output.message, self.transport.as_ref()) {
+                h.packets_unauthorized = t.losses().unauthorized;
             }
             observe(now_ns, &output.topic, &output.message);
             self.stats.sent += 1;

@@ -239,10 +239,10 @@ pub fn health() -> impl Strategy<Value = Health> {
         any::<u64>(),
         prop::sample::select(NodeState::ALL),
         prop::sample::select(HealthReason::ALL),
-        any::<[u64; 4]>(),
+        any::<[u64; 5]>(),
         text(MAX_DETAIL_BYTES, 0),
     )
-        .prop_map(|(time_ns, state, reason, [s, r, d, j], detail)| Health {
+        .prop_map(|(time_ns, state, reason, [s, r, d, j, u], detail)| Health {
             time_ns,
             state,
             reason,
@@ -250,6 +250,7 @@ pub fn health() -> impl Strategy<Value = Health> {
             packets_received: r,
             packets_dropped: d,
             packets_rejected: j,
+            packets_unauthorized: u,
             detail,
         })
 }

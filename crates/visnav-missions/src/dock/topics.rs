@@ -13,3 +13,10 @@ pub const JETS: &str = "visnav/dock/chaser/jets";
 pub const SENSOR_HEALTH: &str = "visnav/dock/sensor/health";
 /// Controller -> all: state.
 pub const CONTROL_HEALTH: &str = "visnav/dock/control/health";
+
+/// Who may publish what on the secured bus (see `lander::topics::PUBLISHERS`): the sensor
+/// process (with the simulated chaser) sends fixes, only the controller sends jet commands.
+pub const PUBLISHERS: &[(&str, &[&str])] = &[
+    ("dock-sensor", &[FIX, SENSOR_HEALTH]),
+    ("dock-control", &[JETS, CONTROL_HEALTH]),
+];

@@ -27,3 +27,15 @@ pub const TRUTH: &str = "visnav/lander/rover1/truth";
 pub const LANDER_HEALTH: &str = "visnav/lander/lander/health";
 /// Ground -> all: state.
 pub const GROUND_HEALTH: &str = "visnav/lander/ground/health";
+
+/// Who may publish what: each role (a process, `visnav node NAME`) and the keys its nodes
+/// send, for the secured bus's access control (`visnav bus credentials`). The rover's
+/// process holds both its controller and its vehicle, so only it may send drive commands.
+pub const PUBLISHERS: &[(&str, &[&str])] = &[
+    ("ground", &[GOAL, PATH, GROUND_HEALTH]),
+    ("lander", &[FIX, LANDER_HEALTH]),
+    (
+        "rover",
+        &[ODOMETRY, COMMAND, HAZARD, STATUS, ROVER_HEALTH, TRUTH],
+    ),
+];

@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod approach;
+pub mod bus;
 pub mod calibrate;
 pub mod camera;
 pub mod demo;

@@ -84,6 +84,11 @@ pub struct Args {
     /// Connect to a Zenoh router instead (several machines), e.g. tcp/10.0.0.1:7447.
     #[arg(long, conflicts_with_all = ["listen", "connect"])]
     pub router: Option<String>,
+    /// Start from this Zenoh configuration file (JSON5): the role's file of a secured bus
+    /// (`visnav bus credentials`), with its credentials and access control, or any Zenoh
+    /// setting. --listen, --connect and --router still choose the endpoints.
+    #[arg(long, value_name = "FILE")]
+    pub zenoh_config: Option<PathBuf>,
     /// Record what each node of the process receives and sends to DIR/{node}.mcap.
     #[arg(long)]
     pub record: Option<PathBuf>,
@@ -287,6 +292,7 @@ fn transport(args: &Args, id: NodeId) -> Result<Option<Box<dyn Transport>>> {
                 listen: listen.map(udp).into_iter().collect(),
                 connect: args.connect.iter().map(|p| udp(*p)).collect(),
                 multicast_scouting: false,
+                zenoh_config: None,
             }
         }
         (None, None, true) => {
@@ -309,6 +315,15 @@ fn transport(args: &Args, id: NodeId) -> Result<Option<Box<dyn Transport>>> {
         }
         (None, listen, _) => BusConfig::loopback(listen.unwrap_or(0), &args.connect),
     };
+    let config = match &args.zenoh_config {
+        Some(file) => {
+            if !file.is_file() {
+                bail!("no Zenoh configuration file {}", file.display());
+            }
+            config.with_zenoh_config(file)
+        }
+        None => config,
+    };
     let bus = Bus::open(&config, id).context("joining the bus")?;
     Ok(Some(Box::new(ZenohTransport::new(bus, 64))))
 }
@@ -317,7 +332,11 @@ fn transport(args: &Args, id: NodeId) -> Result<Option<Box<dyn Transport>>> {
 /// sets), nothing else to talk to.
 #[cfg(not(feature = "zenoh"))]
 fn transport(args: &Args, _id: NodeId) -> Result<Option<Box<dyn Transport>>> {
-    if args.router.is_some() || args.listen.is_some() || !args.connect.is_empty() {
+    if args.router.is_some()
+        || args.listen.is_some()
+        || !args.connect.is_empty()
+        || args.zenoh_config.is_some()
+    {
         bail!(
             "this visnav was built without the Zenoh transport; rebuild with \
              `cargo build --release -p visnav --features zenoh`"
@@ -346,7 +365,24 @@ fn message_json(now_ns: u64, topic: &str, message: &Message) -> serde_json::Valu
             "packets_sent": h.packets_sent,
             "packets_received": h.packets_received,
             "packets_rejected": h.packets_rejected,
+            "packets_unauthorized": h.packets_unauthorized,
             "detail": h.detail,
+        }),
+        Message::Odometry(o) => serde_json::json!({
+            "position_in_odometry_m": o.position_in_odometry_m,
+            "yaw_in_odometry": o.yaw_in_odometry,
+            "distance_m": o.distance_m,
+        }),
+        Message::ActuatorCommand(c) => serde_json::json!({
+            "issued_ns": c.issued_ns,
+            "expires_ns": c.expires_ns,
+            "actuation": match c.actuation {
+                visnav_bus::Actuation::Stop => "stop",
+                visnav_bus::Actuation::Drive { .. } => "drive",
+                visnav_bus::Actuation::Jets { .. } => "jets",
+                visnav_bus::Actuation::Mast { .. } => "mast",
+            },
+            "debug": format!("{:?}", c.actuation),
         }),
         other => serde_json::json!({ "debug": format!("{other:?}") }),
     };
@@ -408,6 +444,7 @@ pub fn run(args: &Args) -> Result<()> {
             "rejected": stats.rejected,
             "refused": stats.refused,
             "missed": stats.missed,
+            "unauthorized": stats.unauthorized,
             "node_errors": stats.node_errors,
             "record_errors": stats.record_errors,
             "transport_errors": stats.transport_errors,
