@@ -405,6 +405,26 @@ impl ZenohTransport {
     }
 }
 
+/// How long a closing [`ZenohTransport`] waits between undeclaring its subscriptions and
+/// closing its session.
+pub const CLOSE_GRACE: Duration = Duration::from_millis(100);
+
+impl Drop for ZenohTransport {
+    /// Zenoh's session close empties its key tables before it closes its links, so a packet
+    /// a peer sent just before would arrive in between and be logged as an ERROR ("Received
+    /// Data for unknown expr_id"). Undeclaring the subscriptions first tells the peers to stop
+    /// sending; what is already in flight then finds its key and no subscriber, and is dropped
+    /// quietly; after [`CLOSE_GRACE`] the session closes on links that carry nothing for it.
+    fn drop(&mut self) {
+        if self.subscribers.is_empty() {
+            return;
+        }
+        self.subscribers.clear();
+        self.publishers.clear();
+        std::thread::sleep(CLOSE_GRACE);
+    }
+}
+
 fn terr(e: BusError) -> crate::node::TransportError {
     crate::node::TransportError(e.to_string())
 }

@@ -537,6 +537,9 @@ fn demo_distributed_runs_the_traverse_as_processes_and_gets_there() {
     );
     let v: serde_json::Value =
         serde_json::from_str(String::from_utf8_lossy(&out.stdout).trim()).unwrap();
+    // A healthy run logs no ERROR (the node processes' stderr is the demo's).
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("ERROR"), "{stderr}");
     let t = &v["missions"]["lander_traverse"];
     assert_eq!(t["arrived"], true, "{v}");
     assert!(t["traverse_fixes"].as_u64().unwrap() >= 60, "{v}");
