@@ -1,5 +1,6 @@
-"""Timing helpers shared by the peer harnesses in this folder (imported by each script; Python
+"""Timing and path helpers shared by the peer harnesses in this folder (imported by each script; Python
 puts a script's own folder on the import path)."""
+import os
 import time
 
 
@@ -38,3 +39,9 @@ def fmt_ns(ns):
 def fmt_us(ns):
     """Always in microseconds: `0.9 µs`."""
     return f"{ns / 1000:.1f} µs"
+
+
+def target_dir(root):
+    """Cargo's target directory for a cargo run in `root`: $CARGO_TARGET_DIR when set (a
+    relative one is relative to `root`, where the harnesses run cargo), else `root/target`."""
+    return os.path.join(root, os.environ.get("CARGO_TARGET_DIR") or "target")

@@ -11,13 +11,15 @@ Simulator scenes with exact truth (written by
     python3 tools/peer/peer_fiducial.py --sim DIR
   prints, for VisNav's corners (from scenes.json) and for OpenCV with each corner refinement:
   recall, false positives, corner RMS, and the rotation error (median, 95th percentile) of
-  cv2.solvePnP(SOLVEPNP_IPPE_SQUARE) on those corners; and OpenCV's median time.
+  cv2.solvePnP(SOLVEPNP_IPPE_SQUARE) on those corners; and OpenCV's median time (one JSON
+  object per line, or with --markdown the table of BENCHMARKS.md).
 
 VisNav against OpenCV in the same run (builds and runs the peer_fiducial example; adds the
 simulated 640x480 follow frame and an empty flat frame that the example renders):
-    python3 tools/peer/peer_fiducial.py --visnav [--apriltag]
+    python3 tools/peer/peer_fiducial.py --visnav [--apriltag] [--markdown]
   prints one JSON object per image: {"file", "visnav_ms", "opencv_ms", "ratio", "visnav_found",
-  "opencv_found"} (medians, one core each).
+  "opencv_found"} (medians, one core each); with --markdown, the tables of BENCHMARKS.md
+  instead (AprilTag 3's time beside the others on its photos when --apriltag is given).
 """
 import argparse
 import json
@@ -29,6 +31,8 @@ import time
 
 import cv2
 import numpy as np
+
+import peer_common
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 REAL = os.path.join(ROOT, "..", "shared", "realdata")
@@ -74,33 +78,55 @@ def summarise(name, doc, per_scene):
             r, _ = cv2.Rodrigues(rvec)
             rot.append(rot_err_deg(r, np.array(sc["camera_from_marker_R"])))
     rot = np.array(rot) if rot else np.array([np.nan])
-    print(json.dumps({"detector": name, "scenes": len(per_scene), "found": found,
-                      "false_positives": fp, "corner_rms_px": float(np.sqrt(np.mean(sq))) if sq else None,
-                      "ippe_rotation_err_deg_median": float(np.median(rot)),
-                      "ippe_rotation_err_deg_p95": float(np.percentile(rot, 95))}))
+    return {"detector": name, "scenes": len(per_scene), "found": found,
+            "false_positives": fp, "corner_rms_px": float(np.sqrt(np.mean(sq))) if sq else None,
+            "ippe_rotation_err_deg_median": float(np.median(rot)),
+            "ippe_rotation_err_deg_p95": float(np.percentile(rot, 95))}
+
+
+SIM_LABELS = {"visnav": "VisNav", "opencv_none": "OpenCV, no refinement",
+              "opencv_subpix": "OpenCV, CORNER_REFINE_SUBPIX",
+              "opencv_apriltag": "OpenCV, CORNER_REFINE_APRILTAG"}
 
 
 def sim(a):
+    """Prints JSON lines, or with a.markdown the accuracy table."""
     doc = json.load(open(os.path.join(a.sim, "scenes.json")))
     scenes = doc["scenes"]
-    summarise("visnav", doc, [(sc, [(d["id"], d["corners"]) for d in sc["visnav"]]) for sc in scenes])
+    rows = [summarise("visnav", doc, [(sc, [(d["id"], d["corners"]) for d in sc["visnav"]])
+                                      for sc in scenes])]
+    times = {"visnav": statistics.median([sc["visnav_ms"] for sc in scenes])}
     d = cv2.aruco.getPredefinedDictionary(getattr(cv2.aruco, doc["dictionary"]))
     for ref in ["none", "subpix", "apriltag"]:
         p = cv2.aruco.DetectorParameters()
         p.cornerRefinementMethod = REFINE[ref]
         det = cv2.aruco.ArucoDetector(d, p)
-        per, times = [], []
+        per, times_ms = [], []
         for sc in scenes:
             img = cv2.imread(os.path.join(a.sim, sc["file"]), cv2.IMREAD_GRAYSCALE)
             t = time.perf_counter()
             corners, ids, _ = det.detectMarkers(img)
-            times.append((time.perf_counter() - t) * 1e3)
+            times_ms.append((time.perf_counter() - t) * 1e3)
             dets = [] if ids is None else [(int(i), c.reshape(4, 2)) for i, c in zip(ids.ravel(), corners)]
             per.append((sc, dets))
-        summarise(f"opencv_{ref}", doc, per)
-        print(json.dumps({"detector": f"opencv_{ref}", "ms_median": statistics.median(times)}))
-    print(json.dumps({"detector": "visnav", "ms_median_in_dump_run": statistics.median(
-        [sc["visnav_ms"] for sc in scenes])}))
+        rows.append(summarise(f"opencv_{ref}", doc, per))
+        times[f"opencv_{ref}"] = statistics.median(times_ms)
+    if not a.markdown:
+        for r in rows:
+            print(json.dumps(r))
+            key = "ms_median_in_dump_run" if r["detector"] == "visnav" else "ms_median"
+            print(json.dumps({"detector": r["detector"], key: times[r["detector"]]}))
+        return
+    print(f"{len(scenes)} seeded simulator scenes ({doc['dictionary']}); pose for every "
+          f"detector's corners by OpenCV's SOLVEPNP_IPPE_SQUARE; OpenCV {cv2.__version__}, one "
+          "thread; VisNav's time is the median from the dump test's own run.\n")
+    print("| detector | found | false positives | corner RMS | rotation error median / 95th | time |")
+    print("|---|---|---|---|---|---|")
+    for r in rows:
+        rms = "-" if r["corner_rms_px"] is None else f"{r['corner_rms_px']:.3f} px"
+        print(f"| {SIM_LABELS.get(r['detector'], r['detector'])} | {r['found']}/{r['scenes']} | "
+              f"{r['false_positives']} | {rms} | {r['ippe_rotation_err_deg_median']:.3f} / "
+              f"{r['ippe_rotation_err_deg_p95']:.2f} deg | {times[r['detector']]:.2f} ms |")
 
 
 def export_pose_golden(sim_dir):
@@ -124,10 +150,12 @@ def export_pose_golden(sim_dir):
         json.dump(out, f, separators=(",", ":"))
 
 
-def apriltag_peer(runs):
+def apriltag_peer(runs, emit=True):
     """AprilTag 3 (pip install pupil-apriltags), one thread, on its own test photos: time and
-    recall against the reference detections (centres within 3 px)."""
+    recall against the reference detections (centres within 3 px). Prints one JSON object per
+    photo and setting when `emit`; returns them."""
     import pupil_apriltags
+    rows = []
     for path, _ in PHOTOS:
         if not path.startswith("apriltag3"):
             continue
@@ -151,10 +179,14 @@ def apriltag_peer(runs):
                 times.append((time.perf_counter() - t) * 1e3)
             centres = [r.center for r in res]
             found = sum(1 for c in ref if centres and min(np.hypot(*(q - c)) for q in centres) < 3)
-            print(json.dumps({"file": path.rsplit("/", 1)[-1], "detector": f"apriltag3_decimate{decimate:g}"
-                              + ("" if refine_edges else "_no_refine_edges"),
-                              "ms_median": statistics.median(times), "detections": len(res),
-                              "reference_found": found, "reference": len(ref)}))
+            row = {"file": path.rsplit("/", 1)[-1], "detector": f"apriltag3_decimate{decimate:g}"
+                   + ("" if refine_edges else "_no_refine_edges"),
+                   "ms_median": statistics.median(times), "detections": len(res),
+                   "reference_found": found, "reference": len(ref)}
+            rows.append(row)
+            if emit:
+                print(json.dumps(row))
+    return rows
 
 
 def opencv_ms(img, dname, refine, runs):
@@ -173,12 +205,13 @@ def opencv_ms(img, dname, refine, runs):
     return statistics.median(times), 0 if ids is None else len(ids)
 
 
-def visnav_vs_opencv(a):
+def visnav_vs_opencv(a, emit=True):
     """VisNav (the peer_fiducial example, release build) and OpenCV on the same images, one
-    after the other in this run."""
+    after the other in this run. Prints one JSON object per image when `emit`; returns them."""
+    rows = []
     subprocess.run(["cargo", "build", "--release", "-q", "-p", "visnav-detect", "--example",
                     "peer_fiducial"], cwd=ROOT, check=True)
-    exe = os.path.join(ROOT, "target", "release", "examples", "peer_fiducial")
+    exe = os.path.join(peer_common.target_dir(ROOT), "release", "examples", "peer_fiducial")
     tmp = tempfile.mkdtemp(prefix="peer_fiducial_")
     subprocess.run([exe, "--write-sim", tmp], check=True)
     items = [(os.path.join(tmp, "sim_follow.png"), "DICT_6X6_250"),
@@ -211,7 +244,48 @@ def visnav_vs_opencv(a):
             row.update({"baseline_ms": round(b["ns_median"] / 1e6, 3),
                         "baseline_ratio": round(b["ns_median"] / 1e6 / cv_ms, 3),
                         "baseline_found": b["found"]})
-        print(json.dumps(row))
+        rows.append(row)
+        if emit:
+            print(json.dumps(row))
+    return rows
+
+
+AT3_SETTINGS = [("apriltag3_decimate1", "quad_decimate 1, refine_edges 1"),
+                ("apriltag3_decimate2", "quad_decimate 2, refine_edges 1 (its defaults)"),
+                ("apriltag3_decimate1_no_refine_edges", "quad_decimate 1, refine_edges 0 (the reference's)")]
+
+
+def markdown(rows, at3):
+    """The speed table of `--visnav` (with AprilTag 3's column from `--apriltag` where it ran on
+    the same photo), then AprilTag 3's settings against its reference detections."""
+    at3_by = {(r["file"], r["detector"]): r for r in at3}
+    side = "apriltag3_decimate1"
+    print(f"OpenCV {cv2.__version__} ArucoDetector (corner refinement: {rows[0]['opencv_refine'] if rows else '-'}), "
+          "one thread, median of its runs; VisNav `peer_fiducial` (release), the faster of two runs "
+          "interleaved with OpenCV's; AprilTag 3 (pupil-apriltags, one thread) at "
+          "quad_decimate 1 on its own photos.\n")
+    print("| image | VisNav | OpenCV | ratio (VisNav/OpenCV) | AprilTag 3 | ratio (VisNav/AprilTag 3) "
+          "| found VisNav / OpenCV / AprilTag 3 |")
+    print("|---|---:|---:|---:|---:|---:|---|")
+    for r in rows:
+        t = at3_by.get((r["file"], side))
+        at_ms = f"{t['ms_median']:.3f} ms" if t else "-"
+        at_ratio = f"{r['visnav_ms'] / t['ms_median']:.2f}" if t else "-"
+        at_found = f" / {t['detections']}" if t else ""
+        print(f"| {r['file']} ({r['size']}) | {r['visnav_ms']:.3f} ms | {r['opencv_ms']:.3f} ms | "
+              f"{r['ratio']:.2f} | {at_ms} | {at_ratio} | {r['visnav_found']} / {r['opencv_found']}{at_found} |")
+    if not at3:
+        return
+    files = sorted({r["file"] for r in at3})
+    print("\nAprilTag 3 on its photos, reference tags found (centres within 3 px):\n")
+    print("| setting | " + " | ".join(files) + " |")
+    print("|---|" + "---|" * len(files))
+    for key, label in AT3_SETTINGS:
+        cells = []
+        for f in files:
+            t = at3_by.get((f, key))
+            cells.append(f"{t['ms_median']:.1f} ms, {t['reference_found']}/{t['reference']}" if t else "-")
+        print(f"| {label} | " + " | ".join(cells) + " |")
 
 
 def apriltag_reference(stem):
@@ -232,7 +306,7 @@ def apriltag_convention():
     import pupil_apriltags
     subprocess.run(["cargo", "build", "--release", "-q", "-p", "visnav-detect", "--example",
                     "peer_fiducial"], cwd=ROOT, check=True)
-    exe = os.path.join(ROOT, "target", "release", "examples", "peer_fiducial")
+    exe = os.path.join(peer_common.target_dir(ROOT), "release", "examples", "peer_fiducial")
     tmp = tempfile.mkdtemp(prefix="peer_fiducial_")
     d = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_APRILTAG_36h11)
     page = np.full((120, 120), 255, np.uint8)
@@ -318,15 +392,19 @@ def main():
     ap.add_argument("--sim", help="directory written by the fiducial_sim dump test")
     ap.add_argument("--visnav", action="store_true", help="time VisNav and OpenCV side by side")
     ap.add_argument("--baseline", help="with --visnav: another build of the peer_fiducial example")
+    ap.add_argument("--markdown", action="store_true",
+                    help="with --visnav or --sim: print markdown tables instead of JSON (tools/bench.sh)")
     a = ap.parse_args()
     cv2.setNumThreads(1)
-    if a.apriltag:
-        apriltag_peer(max(5, a.runs // 5))
+    emit = not (a.markdown and a.visnav)
+    at3 = apriltag_peer(max(5, a.runs // 5), emit) if a.apriltag else []
     if a.apriltag_convention:
         apriltag_convention()
         return
     if a.visnav:
-        visnav_vs_opencv(a)
+        rows = visnav_vs_opencv(a, emit)
+        if a.markdown:
+            markdown(rows, at3)
         return
     if a.sim:
         if a.export_pose_golden:

@@ -43,6 +43,19 @@ def median_ns(fn, budget_s=0.4, min_repeats=21):
 
 fmt = peer_common.fmt_us
 
+# How each op reads in the table.
+LABELS = {
+    "gaussian_5x5_s1.0": "Gaussian 5x5, sigma 1.0",
+    "gaussian_7x7_s1.5": "Gaussian 7x7, sigma 1.5",
+    "pyr_down": "pyrDown",
+    "integral_sum": "integral (sum)",
+    "integral_sum_sqsum": "integral (sum and squared sum)",
+    "absdiff": "absdiff",
+    "gray_from_rgb": "gray from RGB",
+    "remap_bilinear": "remap bilinear",
+    "remap_nearest": "remap nearest",
+}
+
 
 def main():
     ap = argparse.ArgumentParser()
@@ -109,15 +122,16 @@ def main():
 
     flags = f", RUSTFLAGS={args.rustflags!r}" if args.rustflags else ", default target (SSE2)"
     print(f"640x480 u8, single thread; OpenCV {cv2.__version__}{flags}; median of repeats\n")
-    print("| op | VisNav | OpenCV | ratio |")
+    print("| op | VisNav | OpenCV | ratio (VisNav/OpenCV) |")
     print("|---|---:|---:|---:|")
     for name in ops:
         v = visnav.get(name)
         o = opencv[name]
+        label = LABELS.get(name, name)
         if v is None:
-            print(f"| {name} | n/a | {fmt(o)} | n/a |")
+            print(f"| {label} | n/a | {fmt(o)} | n/a |")
         else:
-            print(f"| {name} | {fmt(v)} | {fmt(o)} | {v / o:.2f} |")
+            print(f"| {label} | {fmt(v)} | {fmt(o)} | {v / o:.2f} |")
 
 
 if __name__ == "__main__":

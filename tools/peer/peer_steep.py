@@ -24,7 +24,8 @@ AprilTag 3 on one tag36h11 image (as the corners in fiducial_realdata.rs's STEEP
     python3 tools/peer/peer_steep.py --image FILE
   per detection: id, corners in OpenCV's order and convention, hamming, decision margin.
 
-All print one JSON object per line and write all of them to --out (default: stdout only).
+All print one JSON object per line and write all of them to --out (default: stdout only);
+`--sweep DIR --markdown` prints the sweep's table of BENCHMARKS.md instead.
 """
 import argparse
 import json
@@ -197,19 +198,51 @@ def photos(a, emit):
                 emit(row)
 
 
+STEEP_TILTS = ["60", "70", "80"]
+STEEP_LABELS = [("visnav", "VisNav"), ("apriltag3_decimate1", "AprilTag 3 (quad_decimate 1)"),
+                ("apriltag3_decimate2", "AprilTag 3 (quad_decimate 2, its default)"),
+                ("opencv", f"OpenCV {cv2.__version__}")]
+
+
+def sweep_markdown(results):
+    """The sweep's table of BENCHMARKS.md: markers found at 60 / 70 / 80 degrees per dictionary,
+    and false positives (on the marker frames and the clutter frames, both dictionaries)."""
+    by = {(r["detector"], r["dict"]): r for r in results if "sweep" in r}
+    print("Markers found at " + " / ".join(STEEP_TILTS) + " degrees (every size, blur and axis "
+          "together); false positives on the marker and the clutter frames of both dictionaries.\n")
+    print("| detector | tag36h11 | DICT_6X6_250 | false positives |")
+    print("|---|---|---|---|")
+    for key, label in STEEP_LABELS:
+        cells, fp, seen = [], 0, False
+        for dname in ["DICT_APRILTAG_36h11", "DICT_6X6_250"]:
+            r = by.get((key, dname))
+            if r is None:
+                cells.append("-")
+                continue
+            seen = True
+            cells.append(", ".join(r["recall_per_tilt_deg"].get(t, "-") for t in STEEP_TILTS))
+            fp += r["false_positives_marker_frames"] + r["false_positives_clutter_frames"]
+        if seen:
+            print(f"| {label} | {cells[0]} | {cells[1]} | {fp} |")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sweep", help="directory written by the fiducial_steep dump test")
     ap.add_argument("--photos", action="store_true", help="AprilTag 3's photos, upsampled too")
     ap.add_argument("--image", help="AprilTag 3's detections on one image")
     ap.add_argument("--out", help="also write every result to this JSON file")
+    ap.add_argument("--markdown", action="store_true",
+                    help="with --sweep: print the sweep's markdown table instead of JSON "
+                    "(tools/bench.sh)")
     a = ap.parse_args()
     cv2.setNumThreads(1)
     results = []
 
     def emit(row):
         results.append(row)
-        print(json.dumps(row))
+        if not a.markdown:
+            print(json.dumps(row))
 
     if a.image:
         img = cv2.imread(a.image, cv2.IMREAD_GRAYSCALE)
@@ -223,6 +256,8 @@ def main():
         sweep(a, emit)
     if a.photos:
         photos(a, emit)
+    if a.markdown:
+        sweep_markdown(results)
     if a.out:
         with open(a.out, "w") as f:
             json.dump({"results": results}, f, indent=1)

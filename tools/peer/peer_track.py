@@ -140,11 +140,18 @@ def main():
 
     flags = f", RUSTFLAGS={args.rustflags!r}" if args.rustflags else ", default target (SSE2)"
     print(f"21x21 template in a 141x141 window, single thread; OpenCV {cv2.__version__}{flags}\n")
-    print("| op | VisNav | OpenCV | ratio |")
+    print("| op | VisNav | OpenCV `matchTemplate(TM_CCOEFF_NORMED)` | ratio |")
     print("|---|---:|---:|---:|")
+    labels = {"ncc_21_in_141": "score map",
+              "ncc_21_in_141_peak": "score map + peak (VisNav: sub-pixel fit, second peak; "
+                                    "OpenCV: `minMaxLoc`)"}
     for name in ops:
         v, o = visnav.get(name), opencv[name]
-        print(f"| {name} | {peer_common.fmt_us(v)} | {peer_common.fmt_us(o)} | {v / o:.2f} |")
+        if v is None:
+            print(f"| {labels[name]} | n/a | {peer_common.fmt_us(o)} | n/a |")
+        else:
+            print(f"| {labels[name]} | {peer_common.fmt_us(v)} | {peer_common.fmt_us(o)} | "
+                  f"{v / o:.2f} |")
     print("\nOTB 2013 Crossing (120 frames, 360x240), from the first box\n")
     print("| tracker | precision@20px | success AUC | lost | ms/frame |")
     print("|---|---:|---:|---:|---:|")
