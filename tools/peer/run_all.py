@@ -173,17 +173,27 @@ def load():
         return "unknown"
 
 
-def machine_block(started, load_start, ran, failed, note):
+PARTIAL = "Partial runs since (`--only`):"
+
+
+def machine_block(existing, started, load_start, ran, failed, note, partial):
+    """The machine block after this run. A full run replaces it; a partial one (`--only`) keeps
+    the last full run's lines and adds one of its own, so every table can be traced to the run
+    and machine that wrote it (each table carries its date)."""
     now = datetime.datetime.now(datetime.timezone.utc)
-    lines = [
-        f"Tables marked `bench:` below were written by `tools/bench.sh`. Last run: "
-        f"{started:%Y-%m-%d %H:%M}-{now:%H:%M} UTC, sections {', '.join(ran) or 'none'}"
-        + (f"; failed, old table kept: {', '.join(failed)}" if failed else "") + ".",
-        "",
-        f"Machine: {cpu_model()}, {os.cpu_count()} logical cores, {os_name()}; load average "
-        f"{load_start} at the start, {load()} at the end" + (f" ({note})" if note else "") + "; "
-        + ", ".join(versions()) + ".",
-    ]
+    when = f"{started:%Y-%m-%d %H:%M}-{now:%H:%M} UTC"
+    sections = ", ".join(ran) or "none"
+    if failed:
+        sections += f"; failed, old table kept: {', '.join(failed)}"
+    machine = (f"{cpu_model()}, {os.cpu_count()} logical cores, {os_name()}; load average "
+               f"{load_start} at the start, {load()} at the end" + (f" ({note})" if note else "")
+               + "; " + ", ".join(versions()) + ".")
+    if not partial:
+        return f"Last full run of `tools/bench.sh`: {when}, sections {sections}.\n\nMachine: {machine}"
+    lines = existing.strip("\n").splitlines()
+    if PARTIAL not in lines:
+        lines += ([""] if lines else []) + [PARTIAL, ""]
+    lines.append(f"- {when}, sections {sections}. Machine: {machine}")
     return "\n".join(lines)
 
 
@@ -266,7 +276,8 @@ def main(argv=None):
             continue
         text = read(a.file)
         write_atomically(a.file, rewrite(text, h.key, body))
-    machine = machine_block(started, load_start, ran, failed, a.note)
+    machine = machine_block(block(read(a.file), MACHINE), started, load_start, ran, failed,
+                            a.note, partial=bool(a.only))
     if a.dry_run:
         print(f"<!-- bench:{MACHINE} -->\n{machine}\n<!-- /bench:{MACHINE} -->")
     else:

@@ -109,6 +109,7 @@ class Run(unittest.TestCase):
         self.assertIn("Prose before, kept.", text)
         self.assertIn("Prose after, with a figure: 1.23 ms.", text)
         machine = run_all.block(text, "machine")
+        self.assertIn("Last full run", machine)
         self.assertIn("sections a; failed, old table kept: b", machine)
         self.assertIn("test note", machine)
         self.assertNotIn("old machine", machine)
@@ -122,6 +123,22 @@ class Run(unittest.TestCase):
         self.assertEqual(self.read(), DOC)
         self.assertEqual(run_all.main(["--file", self.doc, "--only", "a"]), 0)
         self.assertIn(run_all.block(DOC, "b"), self.read())
+
+    def test_partial_runs_keep_the_full_runs_machine(self):
+        run_all.main(["--file", self.doc, "--note", "full"])
+        full = run_all.block(self.read(), "machine")
+        run_all.main(["--file", self.doc, "--only", "a", "--note", "first"])
+        run_all.main(["--file", self.doc, "--only", "a", "--note", "second"])
+        machine = run_all.block(self.read(), "machine")
+        self.assertTrue(machine.startswith(full.rstrip("\n")))
+        self.assertEqual(machine.count(run_all.PARTIAL), 1)
+        bullets = [line for line in machine.splitlines() if line.startswith("- ")]
+        self.assertEqual(len(bullets), 2)
+        self.assertIn("sections a.", bullets[0])
+        self.assertIn("(first)", bullets[0])
+        self.assertIn("(second)", bullets[1])
+        run_all.main(["--file", self.doc, "--note", "full again"])
+        self.assertNotIn(run_all.PARTIAL, run_all.block(self.read(), "machine"))
 
     def test_unknown_key_and_missing_marker_stop_before_running(self):
         with self.assertRaises(SystemExit):
