@@ -2,7 +2,7 @@
 # Every peer benchmark in one command: VisNav against OpenCV (and AprilTag 3) on the same inputs,
 # in the same run, and the tables of BENCHMARKS.md rewritten with the results and the machine.
 #
-#   tools/bench.sh                  # every harness under tools/peer (15 minutes on 2 cores, builds aside)
+#   tools/bench.sh                  # every harness under tools/peer (5 minutes on 2 cores once built)
 #   tools/bench.sh --only image,led # some of them (tools/bench.sh --list names them)
 #   tools/bench.sh --dry-run        # print the tables, write nothing
 #   tools/bench.sh --note 'shared with a CI run'   # said in the machine line

@@ -29,6 +29,7 @@ Prints a markdown table; exits 1 when any figure could not be measured (its cell
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -269,6 +270,9 @@ def main():
     for line in body:
         print(line)
     print(demo_row)
+    shutil.rmtree(work)
+    if not a.keep:
+        shutil.rmtree(d)
     if failed:
         sys.exit("peer_memory: some figures could not be measured (see the table)")
 

@@ -35,8 +35,8 @@ MACHINE = "machine"
 @dataclass
 class Harness:
     """One table: `script` and `args` under tools/peer, after `prepare` (commands that write its
-    inputs; `{dir}` in them and in `args` is a fresh temporary directory, and `env` is added to
-    their environment)."""
+    inputs; `{dir}` in `args` and in `env`'s values is a fresh temporary directory, removed
+    afterwards, and `env` is added to the environment of both)."""
     key: str
     script: str
     args: list = field(default_factory=list)
@@ -51,7 +51,11 @@ class Harness:
         """How the README of a table names the command that made it."""
         pre = "; ".join(" ".join(f"{k}=DIR" for k in self.env) + " " + " ".join(p)
                         for p in self.prepare)
-        args = " ".join(a.replace("{dir}", "DIR") for a in self.args)
+        shown = list(self.args)
+        if "--keep" in shown:  # where the inputs go: a temporary directory, not worth showing
+            i = shown.index("--keep")
+            del shown[i:i + 2]
+        args = " ".join(a.replace("{dir}", "DIR") for a in shown)
         run = f"python3 tools/peer/{self.script}" + (f" {args}" if args else "")
         return f"`{pre.strip()}`, then `{run}`" if pre else f"`{run}`"
 
@@ -60,8 +64,8 @@ CARGO_RELEASE_TEST = ["cargo", "test", "-q", "--release", "-p", "visnav-detect",
 HARNESSES = [
     Harness("geom", "peer_geom.py"),
     Harness("calib", "peer_calib.py"),
-    Harness("image", "peer_image.py"),
-    Harness("led", "peer_led.py"),
+    Harness("image", "peer_image.py", ["--keep", "{dir}"]),
+    Harness("led", "peer_led.py", ["--keep", "{dir}"]),
     Harness("fiducial-sim", "peer_fiducial.py", ["--sim", "{dir}", "--markdown"],
             prepare=[CARGO_RELEASE_TEST + ["fiducial_sim", "dump"]],
             env={"VISNAV_FIDUCIAL_DUMP": "{dir}"}),
@@ -71,8 +75,8 @@ HARNESSES = [
             env={"VISNAV_STEEP_DUMP": "{dir}"}),
     Harness("pnp", "peer_pnp.py"),
     Harness("sgm", "peer_sgm.py"),
-    Harness("track", "peer_track.py"),
-    Harness("memory", "peer_memory.py"),
+    Harness("track", "peer_track.py", ["--keep", "{dir}"]),
+    Harness("memory", "peer_memory.py", ["--keep", "{dir}"]),
 ]
 
 
