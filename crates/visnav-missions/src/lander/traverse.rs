@@ -454,6 +454,18 @@ pub fn recorder(dir: &std::path::Path, name: &str, id: visnav_bus::NodeId) -> Re
 pub fn run_in_process(
     scenario: &TraverseScenario,
     record: &RecordTo,
+    progress: impl FnMut(f64),
+) -> Result<(TraverseResult, TerrainPlan)> {
+    run_with_lander(scenario, lander(scenario)?, record, |_, _, _| {}, progress)
+}
+
+/// [`run_in_process`] with a lander of one's own (its source wrapped to inject faults, say),
+/// `observe` seeing every message sent, with the simulated time.
+pub fn run_with_lander(
+    scenario: &TraverseScenario,
+    lander: LanderNode,
+    record: &RecordTo,
+    mut observe: impl FnMut(u64, &str, &Message),
     mut progress: impl FnMut(f64),
 ) -> Result<(TraverseResult, TerrainPlan)> {
     use visnav_bus::node::Node;
@@ -462,7 +474,7 @@ pub fn run_in_process(
     let nodes: Vec<Box<dyn Node>> = vec![
         Box::new(ground(&terrain)),
         Box::new(vehicle(scenario)?),
-        Box::new(lander(scenario)?),
+        Box::new(lander),
         Box::new(rover(scenario)?),
     ];
     if let Some(dir) = &record.dir {
@@ -480,6 +492,7 @@ pub fn run_in_process(
     let mut last_progress = 0.0;
     runtime.run_lockstep(0, end_ns, |now, topic, message| {
         monitor.observe(topic, message);
+        observe(now, topic, message);
         let t = now as f64 * 1e-9;
         if t - last_progress >= 1.0 {
             last_progress = t;

@@ -25,8 +25,13 @@ pub struct LanderNode {
     localizer: LanderLocalizer,
     fixes: u64,
     failures: u64,
+    /// Cycles in a row with no fix.
+    failing: u64,
     last_error: String,
 }
+
+/// Cycles in a row with no fix after which the lander reports its sensing lost.
+pub const FAILED_CYCLES_LOST: u64 = 2;
 
 impl std::fmt::Debug for LanderNode {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -47,6 +52,7 @@ impl LanderNode {
             localizer,
             fixes: 0,
             failures: 0,
+            failing: 0,
             last_error: String::new(),
         }
     }
@@ -82,9 +88,11 @@ impl LanderNode {
         if self.source.exhausted() {
             return Ok(());
         }
+        self.source.at(now_ns);
         match source::measure(&mut self.localizer, self.source.as_mut()) {
             Ok(Some(m)) => {
                 self.fixes += 1;
+                self.failing = 0;
                 let fix = m.fix;
                 if let Err(e) = self
                     .source
@@ -108,6 +116,7 @@ impl LanderNode {
             Ok(None) => Ok(()),
             Err(e) => {
                 self.failures += 1;
+                self.failing += 1;
                 self.last_error = format!("{e:#}");
                 Err(NodeError::new("lander", format!("no fix: {e:#}")))
             }
@@ -148,6 +157,15 @@ impl Node for LanderNode {
                 state: NodeState::Stopping,
                 reason: HealthReason::Nominal,
                 detail: format!("source exhausted: {detail}"),
+            };
+        }
+        if self.failing >= FAILED_CYCLES_LOST {
+            // No fix for a while: the rover holds on its own (its fixes go stale); this says
+            // why, and clears with the next fix.
+            return NodeStatus {
+                state: NodeState::Running,
+                reason: HealthReason::DeviceLost,
+                detail: format!("no fix for {} cycles: {detail}", self.failing),
             };
         }
         NodeStatus::running(detail)

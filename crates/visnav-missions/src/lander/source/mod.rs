@@ -22,12 +22,40 @@ use visnav_bus::Message;
 use visnav_image::Image;
 use visnav_pose::constellation::LineFix;
 
+/// The [`LedStereoSource`] methods a wrapper of another source hands on to it unchanged
+/// (`inner`: the field holding the wrapped `Box<dyn LedStereoSource>`).
+macro_rules! delegate_to_inner {
+    () => {
+        fn lights_leds_singly(&self) -> bool {
+            self.inner.lights_leds_singly()
+        }
+
+        fn set_brightness_for_range(&mut self, range_m: f64) -> anyhow::Result<()> {
+            self.inner.set_brightness_for_range(range_m)
+        }
+
+        fn exhausted(&self) -> bool {
+            self.inner.exhausted()
+        }
+
+        fn subscriptions(&self) -> Vec<String> {
+            self.inner.subscriptions()
+        }
+
+        fn observe(&mut self, topic: &str, message: &visnav_bus::Message) {
+            self.inner.observe(topic, message);
+        }
+    };
+}
+
 mod board;
+mod faults;
 mod files;
 mod recorded;
 mod simulated;
 
 pub use board::{BoardAndCameras, set_brightness_for_range};
+pub use faults::{FaultWindow, FaultySource, LanderFault};
 pub use files::SetFiles;
 pub use recorded::{FrameRecordingSource, LIT_TOPIC, RecordedLedFrames};
 pub use simulated::SimulatedSets;
@@ -48,6 +76,11 @@ pub trait LedStereoSource {
     /// Sets the LEDs' brightness for a rover at `range_m` (the paper's law); a source without
     /// a board ignores it.
     fn set_brightness_for_range(&mut self, range_m: f64) -> Result<()>;
+    /// The node's clock, before each measurement (for sources that schedule things, such as
+    /// [`FaultySource`]).
+    fn at(&mut self, now_ns: u64) {
+        let _ = now_ns;
+    }
     /// Whether it has run out for good (image files), as opposed to having nothing yet.
     fn exhausted(&self) -> bool {
         false
@@ -87,6 +120,16 @@ pub fn measure(
     let off = source
         .capture([false; 3])?
         .ok_or_else(|| anyhow!("{}: no dark frame after the lit one", source.describe()))?;
+    // Real sensors never give two identical frames: identical lit and dark frames are a camera
+    // that stopped (frozen, or repeating its last frame) or a marker board that no longer
+    // switches the LEDs with no light reaching the sensor from them.
+    if on == off {
+        return Err(anyhow!(
+            "{}: the lit and dark frames are identical (a frozen camera, duplicated frames, \
+             or LEDs that did not switch)",
+            source.describe()
+        ));
+    }
     let start = Instant::now();
     let pair = localizer.fix_set(
         &on[0].view(),

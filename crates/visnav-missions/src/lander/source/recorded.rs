@@ -10,7 +10,6 @@
 use super::{LedStereoSource, StereoImages};
 use anyhow::{Context, Result, anyhow, bail};
 use std::path::{Path, PathBuf};
-use visnav_bus::Message;
 use visnav_io::recording::{RecorderOptions, read_recording};
 use visnav_io::source::{
     Frame, FrameChannel, FrameRecorder, RecordedStereo, StereoFrame, StereoSource, camera_topic,
@@ -127,25 +126,11 @@ impl LedStereoSource for FrameRecordingSource {
         Ok(images)
     }
 
-    fn lights_leds_singly(&self) -> bool {
-        self.inner.lights_leds_singly()
+    fn at(&mut self, now_ns: u64) {
+        self.inner.at(now_ns);
     }
 
-    fn set_brightness_for_range(&mut self, range_m: f64) -> Result<()> {
-        self.inner.set_brightness_for_range(range_m)
-    }
-
-    fn exhausted(&self) -> bool {
-        self.inner.exhausted()
-    }
-
-    fn subscriptions(&self) -> Vec<String> {
-        self.inner.subscriptions()
-    }
-
-    fn observe(&mut self, topic: &str, message: &Message) {
-        self.inner.observe(topic, message);
-    }
+    delegate_to_inner!();
 }
 
 /// Replays a recording made by [`FrameRecordingSource`]: each request must ask for the LEDs
