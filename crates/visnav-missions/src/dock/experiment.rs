@@ -5,6 +5,7 @@
 //! valve-open time).
 
 use super::controller::{ControllerConfig, Design, DockController};
+use super::nodes::sensor::DockCamera;
 use super::nodes::{ChaserVehicleNode, DockControlNode, DockSensorNode, SimulatedCamera};
 use super::sensor::{ChaserPose, DockSensor, dock_detector_config};
 use super::simulated::{SharedDock, SimulatedDock, TraceSample};
@@ -191,7 +192,20 @@ pub fn simulated_chaser(
 
 /// Runs `experiment` with `design` in lockstep and measures it.
 pub fn run(experiment: Experiment, design: Design, config: &RunConfig) -> Result<RunResult> {
+    run_observed(experiment, design, config, |camera| camera, |_, _, _| {})
+}
+
+/// [`run`] with the sensor's camera wrapped by `camera` (fault injection) and `observe` seeing
+/// every message sent, with the simulated time.
+pub fn run_observed(
+    experiment: Experiment,
+    design: Design,
+    config: &RunConfig,
+    camera: impl FnOnce(Box<dyn DockCamera>) -> Box<dyn DockCamera>,
+    mut observe: impl FnMut(u64, &str, &visnav_bus::Message),
+) -> Result<RunResult> {
     let (vehicle, sensor, dock) = simulated_chaser(experiment, design, config)?;
+    let sensor = sensor.with_camera(camera);
     let (_, setpoint) = experiment.start_and_setpoint();
     let mut runtime = Runtime::new();
     runtime.add(Box::new(vehicle), None)?;
@@ -201,7 +215,9 @@ pub fn run(experiment: Experiment, design: Design, config: &RunConfig) -> Result
         None,
     )?;
     let end_ns = (config.duration_s * 1e9).round() as u64;
-    let stats = runtime.run_lockstep(0, end_ns, |_, _, _| {})?;
+    let stats = runtime.run_lockstep(0, end_ns, |now, topic, message| {
+        observe(now, topic, message);
+    })?;
     if stats.node_errors > 0 {
         tracing::warn!(
             "dock {}: {} node errors",

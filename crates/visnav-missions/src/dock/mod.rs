@@ -18,6 +18,7 @@
 pub mod accuracy;
 pub mod controller;
 pub mod experiment;
+pub mod faults;
 pub mod nodes;
 pub mod sensor;
 pub mod simulated;

@@ -60,7 +60,13 @@ pub struct DockSensorNode {
     period_ns: u64,
     fixes: u64,
     failures: u64,
+    /// Frames in a row with no fix.
+    failing: u64,
+    previous: Option<visnav_image::Image<u8>>,
 }
+
+/// Frames in a row with no fix after which the sensor reports its camera lost.
+pub const FAILED_FRAMES_LOST: u64 = 2;
 
 impl std::fmt::Debug for DockSensorNode {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -81,7 +87,26 @@ impl DockSensorNode {
             period_ns,
             fixes: 0,
             failures: 0,
+            failing: 0,
+            previous: None,
         }
+    }
+
+    /// The same node with its camera wrapped by `wrap` (fault injection, recording).
+    pub fn with_camera(
+        self,
+        wrap: impl FnOnce(Box<dyn DockCamera>) -> Box<dyn DockCamera>,
+    ) -> Self {
+        Self {
+            camera: wrap(self.camera),
+            ..self
+        }
+    }
+
+    fn failed(&mut self, why: String) -> Result<(), NodeError> {
+        self.failures += 1;
+        self.failing += 1;
+        Err(NodeError::new("dock-sensor", why))
     }
 }
 
@@ -107,7 +132,16 @@ impl Node for DockSensorNode {
     }
 
     fn status(&self) -> NodeStatus {
-        NodeStatus::running(format!("{} fixes, {} failed", self.fixes, self.failures))
+        let detail = format!("{} fixes, {} failed", self.fixes, self.failures);
+        if self.failing >= FAILED_FRAMES_LOST {
+            // The controller closes the jets on its own (its fixes time out); this says why.
+            return NodeStatus {
+                state: visnav_bus::NodeState::Running,
+                reason: visnav_bus::HealthReason::DeviceLost,
+                detail: format!("no fix for {} frames: {detail}", self.failing),
+            };
+        }
+        NodeStatus::running(detail)
     }
 
     fn handle(
@@ -119,26 +153,31 @@ impl Node for DockSensorNode {
         if !matches!(input, Input::Tick) {
             return Ok(());
         }
-        let frame = self
-            .camera
-            .capture(now_ns)
-            .map_err(|e| NodeError::new("dock-sensor", format!("camera: {e:#}")))?;
-        let Some(frame) = frame else {
-            return Ok(());
+        let frame = match self.camera.capture(now_ns) {
+            Ok(Some(frame)) => frame,
+            Ok(None) => return Ok(()),
+            Err(e) => return self.failed(format!("camera: {e:#}")),
         };
-        match self.sensor.fix(&frame.image.view()) {
+        // A real sensor never gives the same image twice: the camera has stopped.
+        if self.previous.as_ref() == Some(&frame.image) {
+            return self.failed(format!(
+                "{}: the frame is identical to the previous one (a frozen camera)",
+                self.camera.describe()
+            ));
+        }
+        let fixed = self.sensor.fix(&frame.image.view());
+        self.previous = Some(frame.image);
+        match fixed {
             Ok(fix) => {
                 self.fixes += 1;
+                self.failing = 0;
                 out.push(Output::new(
                     topics::FIX,
                     Message::PoseFix(pose_fix_message(frame.time_ns, &fix)),
                 ));
                 Ok(())
             }
-            Err(e) => {
-                self.failures += 1;
-                Err(NodeError::new("dock-sensor", format!("no fix: {e:#}")))
-            }
+            Err(e) => self.failed(format!("no fix: {e:#}")),
         }
     }
 }

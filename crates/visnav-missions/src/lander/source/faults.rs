@@ -7,6 +7,8 @@
 //! clears. `crates/visnav-missions/tests/lander_faults.rs` runs the traverse through each.
 
 use super::{LedStereoSource, StereoImages};
+pub use crate::common::faults::FaultWindow;
+use crate::common::faults::paint_disc;
 use anyhow::{Result, anyhow};
 
 /// A fault of the lander's images.
@@ -39,21 +41,10 @@ pub enum LanderFault {
     StuckBoard,
 }
 
-/// A fault during `[from_ns, to_ns)` of the node's clock.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FaultWindow {
-    /// The fault.
-    pub fault: LanderFault,
-    /// When it starts, ns.
-    pub from_ns: u64,
-    /// When it clears, ns.
-    pub to_ns: u64,
-}
-
 /// A source with faults injected in windows of the node's clock ([`LedStereoSource::at`]).
 pub struct FaultySource {
     inner: Box<dyn LedStereoSource>,
-    windows: Vec<FaultWindow>,
+    windows: Vec<FaultWindow<LanderFault>>,
     now_ns: u64,
     /// The last frame delivered (frozen and duplicated frames repeat it).
     last: Option<StereoImages>,
@@ -74,7 +65,7 @@ impl std::fmt::Debug for FaultySource {
 
 impl FaultySource {
     /// `inner` with the faults of `windows`.
-    pub fn new(inner: Box<dyn LedStereoSource>, windows: Vec<FaultWindow>) -> Self {
+    pub fn new(inner: Box<dyn LedStereoSource>, windows: Vec<FaultWindow<LanderFault>>) -> Self {
         Self {
             inner,
             windows,
@@ -82,30 +73,6 @@ impl FaultySource {
             last: None,
             repeated: false,
             board_lit: [false; 3],
-        }
-    }
-
-    fn active(&self) -> impl Iterator<Item = LanderFault> + '_ {
-        self.windows
-            .iter()
-            .filter(|w| (w.from_ns..w.to_ns).contains(&self.now_ns))
-            .map(|w| w.fault)
-    }
-}
-
-/// Paints a saturated disc into `image`.
-fn glint(image: &mut visnav_image::Image<u8>, centre: [f64; 2], radius: f64) {
-    let (w, h) = image.size();
-    let mut view = image.view_mut();
-    let y0 = (centre[1] - radius).floor().max(0.0) as u32;
-    let y1 = ((centre[1] + radius).ceil().max(0.0) as u32).min(h.saturating_sub(1));
-    for y in y0..=y1 {
-        let Some(row) = view.row_mut(y) else { continue };
-        for (x, p) in row.iter_mut().enumerate().take(w as usize) {
-            let (dx, dy) = (x as f64 - centre[0], f64::from(y) - centre[1]);
-            if dx * dx + dy * dy <= radius * radius {
-                *p = 255;
-            }
         }
     }
 }
@@ -116,7 +83,7 @@ impl LedStereoSource for FaultySource {
     }
 
     fn capture(&mut self, lit: [bool; 3]) -> Result<Option<StereoImages>> {
-        let faults: Vec<LanderFault> = self.active().collect();
+        let faults: Vec<LanderFault> = FaultWindow::active(&self.windows, self.now_ns).collect();
         let mut ask = lit;
         for f in &faults {
             match *f {
@@ -159,7 +126,7 @@ impl LedStereoSource for FaultySource {
                 && (!flashing || lit == [true; 3])
                 && let Some(image) = frame.get_mut(camera)
             {
-                glint(image, centre_px, radius_px);
+                paint_disc(image, centre_px, radius_px, 255);
             }
         }
         self.repeated = false;
