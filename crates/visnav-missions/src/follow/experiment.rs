@@ -13,6 +13,7 @@ use super::follower::{ControllerChoice, Follower, FollowerConfig, FollowerMode};
 use super::sensor::{LeaderSensor, LeaderSensorConfig};
 use super::simulated::{SimulatedFollow, TraceSample};
 use super::vehicle::FollowVehicle;
+use crate::common::faults::{FaultWindow, paint_disc};
 use anyhow::{Result, ensure};
 use serde::Serialize;
 use visnav_control::follow::{DriveCommand, StepFollowerConfig, StepPhase, WindowKind, wrap_angle};
@@ -246,11 +247,40 @@ pub struct MovingRun {
     pub trace: Vec<TraceSample>,
 }
 
+/// A fault of the follower's camera, for [`moving_leader_with_faults`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FollowFault {
+    /// The camera keeps delivering its last image.
+    FrozenCamera,
+    /// Frames lost: the follower gets none, and the application commands a stop for that
+    /// period (no frame, no new decision).
+    DroppedFrames,
+    /// The marker hidden (something fills the view: a uniform grey frame).
+    HiddenMarker,
+    /// A saturated sun glint in the image.
+    Glint {
+        /// Its centre, pixels.
+        centre_px: [f64; 2],
+        /// Its radius, pixels.
+        radius_px: f64,
+    },
+}
+
 /// The follower behind a leader driving `follow`'s path, with `config`.
 pub fn moving_leader(
     follow: FollowScenario,
     config: FollowerConfig,
     seed: u64,
+) -> Result<MovingRun> {
+    moving_leader_with_faults(follow, config, seed, &[])
+}
+
+/// [`moving_leader`] with the camera failing in the windows of `faults` (simulated time).
+pub fn moving_leader_with_faults(
+    follow: FollowScenario,
+    config: FollowerConfig,
+    seed: u64,
+    faults: &[FaultWindow<FollowFault>],
 ) -> Result<MovingRun> {
     let seconds = visnav_sim::scenario::LeaderSegment::total_s(&follow.leader_path) + 5.0;
     let standoff = match config.controller {
@@ -264,9 +294,31 @@ pub fn moving_leader(
     let mut follower = Follower::new(sensor, config)?;
     let (mut seen, mut searching, mut frames, mut lost) = (0, 0, 0, 0);
     let mut ended_lost = false;
+    let mut last_image: Option<visnav_image::Image<u8>> = None;
     while let Some(frame) = sim.next_frame()? {
         let telemetry = sim.telemetry()?;
-        let out = follower.on_frame(&frame.image.view(), frame.time_ns, &telemetry)?;
+        let now: Vec<FollowFault> = FaultWindow::active(faults, frame.time_ns).collect();
+        if now.contains(&FollowFault::DroppedFrames) {
+            sim.drive(DriveCommand::STOP)?;
+            frames += 1;
+            continue;
+        }
+        let mut image = frame.image;
+        match (&last_image, now.contains(&FollowFault::FrozenCamera)) {
+            (Some(last), true) => image = last.clone(),
+            _ => last_image = Some(image.clone()),
+        }
+        for f in &now {
+            match *f {
+                FollowFault::HiddenMarker => image.fill(90),
+                FollowFault::Glint {
+                    centre_px,
+                    radius_px,
+                } => paint_disc(&mut image, centre_px, radius_px, 255),
+                FollowFault::FrozenCamera | FollowFault::DroppedFrames => {}
+            }
+        }
+        let out = follower.on_frame(&image.view(), frame.time_ns, &telemetry)?;
         sim.drive(out.command)?;
         frames += 1;
         seen += usize::from(out.fix.is_some());

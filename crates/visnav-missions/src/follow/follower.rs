@@ -150,6 +150,10 @@ pub struct Follower {
     last_time_ns: Option<u64>,
     mode: FollowerMode,
     last_bearing_rad: f64,
+    /// The previous frame's pixels (a frozen camera repeats them exactly).
+    previous: Vec<u8>,
+    /// Frames refused as repeats of the one before.
+    frozen_frames: u64,
 }
 
 impl std::fmt::Debug for Follower {
@@ -178,7 +182,31 @@ impl Follower {
             last_time_ns: None,
             mode: FollowerMode::Acquiring,
             last_bearing_rad: 0.0,
+            previous: Vec::new(),
+            frozen_frames: 0,
         })
+    }
+
+    /// Frames refused so far because they repeated the one before exactly (a frozen camera).
+    pub fn frozen_frames(&self) -> u64 {
+        self.frozen_frames
+    }
+
+    /// Whether `image` repeats the previous frame exactly; remembers it for the next.
+    fn repeats_previous(&mut self, image: &ImageView<'_, u8>) -> bool {
+        let len = image.row_len() * image.height() as usize;
+        let same = self.previous.len() == len
+            && image
+                .rows()
+                .zip(self.previous.chunks_exact(image.row_len().max(1)))
+                .all(|(a, b)| a == b);
+        if !same {
+            self.previous.clear();
+            for row in image.rows() {
+                self.previous.extend_from_slice(row);
+            }
+        }
+        same
     }
 
     /// The sensor.
@@ -227,7 +255,15 @@ impl Follower {
         if dt > 0.0 {
             self.odometry.integrate(travelled / dt, gyro, dt);
         }
-        let fix = self.sensor.observe(image, time_ns)?;
+        // A real sensor never repeats a frame exactly: a frozen camera's marker is not a
+        // sighting (the follower coasts on its track, then searches and stops as for a lost
+        // marker, instead of chasing where the leader was).
+        let fix = if self.repeats_previous(image) {
+            self.frozen_frames += 1;
+            None
+        } else {
+            self.sensor.observe(image, time_ns)?
+        };
         let mut update = None;
         let mut vetted: Option<LeaderObservation> = None;
         if let Some(f) = &fix {

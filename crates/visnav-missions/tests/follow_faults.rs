@@ -1,0 +1,87 @@
+//! Fault injection in the follow mission (issue 16): the moving-leader run with the pursuit
+//! controller, the follower's camera failing for 1 s from 10 s. For each fault: no sighting
+//! while it lasts (a frozen camera's repeated marker is not one), the follower never drives
+//! on a stale track, never closes on the leader, and follows again when it clears.
+//!
+//! `cargo test -p visnav-missions --test follow_faults -- --nocapture` prints the figures.
+#![allow(clippy::unwrap_used, reason = "test")]
+
+use visnav_missions::common::faults::FaultWindow;
+use visnav_missions::follow::FollowerConfig;
+use visnav_missions::follow::experiment::{FollowFault, MovingRun, moving_leader_with_faults};
+use visnav_sim::scenario::FollowScenario;
+
+const FROM_S: f64 = 10.0;
+const TO_S: f64 = 11.0;
+
+fn run(fault: Option<FollowFault>) -> MovingRun {
+    let windows: Vec<FaultWindow<FollowFault>> = fault
+        .map(|fault| FaultWindow {
+            fault,
+            from_ns: (FROM_S * 1e9) as u64,
+            to_ns: (TO_S * 1e9) as u64,
+        })
+        .into_iter()
+        .collect();
+    moving_leader_with_faults(
+        FollowScenario::default(),
+        FollowerConfig::default(),
+        21,
+        &windows,
+    )
+    .unwrap()
+}
+
+#[test]
+fn every_follow_camera_fault_is_held_safely_and_recovered_from() {
+    let baseline = run(None);
+    let b = &baseline.figures;
+    eprintln!("no fault: {b:?}");
+    assert_eq!(b.frames_seen, b.frames);
+    let in_window = baseline
+        .trace
+        .iter()
+        .filter(|s| (FROM_S..TO_S).contains(&(s.time_s + 1e-9)))
+        .count();
+    let lost_after_s = FollowerConfig::default().lost_after_s;
+    for (name, fault) in [
+        ("frozen camera", FollowFault::FrozenCamera),
+        ("dropped frames", FollowFault::DroppedFrames),
+        ("marker hidden", FollowFault::HiddenMarker),
+    ] {
+        let r = run(Some(fault));
+        let f = &r.figures;
+        // Forward speed commanded once the track was older than the follower's limit.
+        let stale_speed = r
+            .trace
+            .iter()
+            .filter(|s| s.time_s > FROM_S + lost_after_s + 0.06 && s.time_s < TO_S)
+            .map(|s| s.forward_m_s)
+            .fold(0.0, f64::max);
+        eprintln!("{name}: {f:?}; forward speed on a stale track {stale_speed} m/s");
+        // Exactly the frames of the window unseen: none during it, every one after it.
+        assert_eq!(f.frames - f.frames_seen, in_window, "{name}");
+        assert_eq!(stale_speed, 0.0, "{name}");
+        assert!(!f.ended_lost, "{name}: never found the leader again");
+        assert!(
+            f.min_gap_m >= b.min_gap_m - 0.01,
+            "{name}: gap {:.3} m",
+            f.min_gap_m
+        );
+        assert!(
+            f.path_error_rms_m <= b.path_error_rms_m + 0.005,
+            "{name}: {:.4} m RMS off the trail ({:.4} without the fault)",
+            f.path_error_rms_m,
+            b.path_error_rms_m
+        );
+    }
+    // A sun glint in view: not a marker, nothing changes.
+    let r = run(Some(FollowFault::Glint {
+        centre_px: [120.0, 100.0],
+        radius_px: 6.0,
+    }));
+    let f = &r.figures;
+    eprintln!("glint: {f:?}");
+    assert_eq!(f.frames_seen, f.frames);
+    assert!((f.path_error_rms_m - b.path_error_rms_m).abs() <= 0.001);
+}
