@@ -112,6 +112,8 @@ pub struct ApproachRun {
     pub odometry_drift_m: f64,
     /// Largest goal error on the way, metres.
     pub max_goal_error_m: f64,
+    /// Captures the rover held still for (a pair it could not use) and took again.
+    pub holds: u32,
     /// The first and the last left frames (for the report).
     #[serde(skip)]
     pub first_frame: Option<Image<u8>>,
@@ -163,8 +165,44 @@ fn stereo_depth(
     (disparity > 0.5).then(|| focal_px * baseline_m / disparity)
 }
 
+/// A fault of the navcam pair, for [`run_approach_with_faults`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ApproachFault {
+    /// The cameras deliver their previous pair again.
+    FrozenCamera,
+    /// The pair is lost (the capture fails).
+    DroppedFrames,
+    /// Something over the target (dust, a shadow, the arm): a grey disc of this radius,
+    /// pixels, on it in both images.
+    OccludedTarget(f64),
+}
+
+/// A fault on the frames `frames` (counted from 0, every capture, retakes included).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ApproachFaultWindow {
+    /// The fault.
+    pub fault: ApproachFault,
+    /// The captures it spoils.
+    pub frames: std::ops::Range<u32>,
+}
+
+/// Captures in a row the rover holds for (a lost or frozen pair, a target it cannot see)
+/// before it gives up and stops for good.
+pub const MAX_HOLDS: u32 = 5;
+
 /// Runs the approach.
 pub fn run_approach(config: &ApproachLoopConfig) -> Result<ApproachRun> {
+    run_approach_with_faults(config, &[])
+}
+
+/// [`run_approach`] with the navcams failing on the captures of `faults`. The rover holds
+/// still (no step) on a capture it cannot use, a frozen pair (the same image as the capture
+/// before), a lost pair or a target the tracker refuses, and takes the pair again; after
+/// [`MAX_HOLDS`] in a row it stops.
+pub fn run_approach_with_faults(
+    config: &ApproachLoopConfig,
+    faults: &[ApproachFaultWindow],
+) -> Result<ApproachRun> {
     if !(config.step_fraction > 0.0 && config.step_fraction < 1.0) {
         bail!("step_fraction {} must be in (0, 1)", config.step_fraction);
     }
@@ -204,32 +242,97 @@ pub fn run_approach(config: &ApproachLoopConfig) -> Result<ApproachRun> {
     };
     let (mut first_frame, mut last_frame) = (None, None);
     let mut arrived = false;
-    for n in 0..=config.max_steps {
+    let (mut captures, mut holds, mut held) = (0u32, 0u32, 0u32);
+    let mut previous: Option<(Image<u8>, Image<u8>)> = None;
+    'steps: for n in 0..=config.max_steps {
         let wl = world.world_from_navcam(Navcam::Left, true_pose, pan_actual, tilt_actual)?;
         let wr = world.world_from_navcam(Navcam::Right, true_pose, pan_actual, tilt_actual)?;
-        let view = world.render(Navcam::Left, &wl, u64::from(n))?;
-        let (left, truth) = (view.image, view.targets_px);
-        let right = world.render(Navcam::Right, &wr, u64::from(n))?.image;
-        let truth_px = truth.first().copied().flatten();
         let true_range_m = (target - Point3::from(wl.translation.vector)).norm();
-        let tracked_px = if n == 0 {
-            let xy = truth_px.context("the designation is not in the first image")?;
-            tracker.designate(
-                &left.view(),
-                &[TargetSpec {
-                    id: 0,
-                    xy: (xy[0], xy[1]),
-                    bbox: None,
-                }],
-                None,
-            )?;
-            Some(xy)
-        } else {
-            let states = tracker.track_predicted(&left.view(), &[prediction])?;
-            states
-                .first()
-                .filter(|s| s.status == TrackStatus::Tracking)
-                .map(|s| [s.centre.0, s.centre.1])
+        let (left, right, truth_px, tracked_px) = loop {
+            let capture = captures;
+            captures += 1;
+            let now: Vec<ApproachFault> = faults
+                .iter()
+                .filter(|w| w.frames.contains(&capture))
+                .map(|w| w.fault)
+                .collect();
+            let taken = if now.contains(&ApproachFault::DroppedFrames) {
+                None
+            } else {
+                let view = world.render(Navcam::Left, &wl, u64::from(capture))?;
+                let right_view = world.render(Navcam::Right, &wr, u64::from(capture))?;
+                let truth_px = view.targets_px.first().copied().flatten();
+                let (mut left, mut right) = (view.image, right_view.image);
+                if let (true, Some((l, r))) =
+                    (now.contains(&ApproachFault::FrozenCamera), &previous)
+                {
+                    (left, right) = (l.clone(), r.clone());
+                }
+                for f in &now {
+                    if let ApproachFault::OccludedTarget(radius) = *f {
+                        let right_px = right_view.targets_px.first().copied().flatten();
+                        for (image, px) in [(&mut left, truth_px), (&mut right, right_px)] {
+                            if let Some(px) = px {
+                                crate::common::faults::paint_disc(image, px, radius, 110);
+                            }
+                        }
+                    }
+                }
+                // A real sensor never repeats a frame exactly: the cameras have stopped.
+                let frozen = previous.as_ref().is_some_and(|(l, _)| *l == left);
+                previous = Some((left.clone(), right.clone()));
+                (!frozen).then_some((left, right, truth_px))
+            };
+            let tracked = match &taken {
+                None => None,
+                Some((left, _, truth_px)) if n == 0 => {
+                    let xy = truth_px.context("the designation is not in the first image")?;
+                    tracker.designate(
+                        &left.view(),
+                        &[TargetSpec {
+                            id: 0,
+                            xy: (xy[0], xy[1]),
+                            bbox: None,
+                        }],
+                        None,
+                    )?;
+                    Some(xy)
+                }
+                Some((left, _, _)) => {
+                    let states = tracker.track_predicted(&left.view(), &[prediction])?;
+                    states
+                        .first()
+                        .filter(|s| s.status == TrackStatus::Tracking)
+                        .map(|s| [s.centre.0, s.centre.1])
+                }
+            };
+            match (taken, tracked) {
+                (Some((left, right, truth_px)), Some(px)) => {
+                    held = 0;
+                    break (left, right, truth_px, Some(px));
+                }
+                (taken, _) => {
+                    // Hold still and take the pair again: the rover has not moved since the
+                    // step the prediction was made for, so it still holds.
+                    holds += 1;
+                    held += 1;
+                    if held > MAX_HOLDS {
+                        if let Some((left, _, truth_px)) = taken {
+                            steps.push(ApproachStep {
+                                true_pose,
+                                estimated_pose: est_pose,
+                                tracked_px: None,
+                                truth_px,
+                                stereo_range_m: None,
+                                true_range_m,
+                                goal_error_m: None,
+                            });
+                            last_frame = Some(left);
+                        }
+                        break 'steps;
+                    }
+                }
+            }
         };
         let mut step = ApproachStep {
             true_pose,
@@ -326,6 +429,7 @@ pub fn run_approach(config: &ApproachLoopConfig) -> Result<ApproachRun> {
     };
     Ok(ApproachRun {
         arrived,
+        holds,
         final_distance_m: (target.xy() - head.xy()).norm(),
         final_pixel_error_px: pixel_error(last),
         max_pixel_error_px: steps.iter().filter_map(pixel_error).fold(0.0, f64::max),
