@@ -25,7 +25,17 @@ pub enum SafeReason {
         /// Its range, metres.
         range_m: f64,
     },
+    /// The newest fix is from further ahead of this clock than the age limit: the clock
+    /// jumped back (or the fix's did forward), so its age cannot be told.
+    ClockJump {
+        /// How far ahead of the clock the fix is, ns.
+        ahead_ns: u64,
+    },
 }
+
+/// A fix older than the newest by more than this is not a late one: the clock it was stamped
+/// with jumped back, and it becomes the newest (ns).
+pub const CLOCK_JUMP_NS: u64 = 2_000_000_000;
 
 /// What the rover may do.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -62,6 +72,8 @@ impl Default for SupervisorConfig {
 pub struct Supervisor {
     config: SupervisorConfig,
     last_fix_ns: Option<u64>,
+    /// A jump back was seen and no fix has arrived since.
+    clock_jumped: bool,
     hazard_range_m: Option<f64>,
     mode: Mode,
     /// Times the rover entered safe mode.
@@ -74,18 +86,24 @@ impl Supervisor {
         Self {
             config,
             last_fix_ns: None,
+            clock_jumped: false,
             hazard_range_m: None,
             mode: Mode::Safe(SafeReason::NoFix),
             safe_entries: 0,
         }
     }
 
-    /// A fix arrived with this time of validity.
+    /// A fix arrived with this time of validity. A fix a little older than the newest
+    /// (reordered on the way) does not make the newest older; one older by more than
+    /// [`CLOCK_JUMP_NS`] comes from a clock that jumped back, and is the newest from now on.
     pub fn fix_received(&mut self, time_of_validity_ns: u64) {
-        self.last_fix_ns = Some(
-            self.last_fix_ns
-                .map_or(time_of_validity_ns, |t| t.max(time_of_validity_ns)),
-        );
+        self.clock_jumped = false;
+        self.last_fix_ns = Some(match self.last_fix_ns {
+            Some(t) if t.saturating_sub(time_of_validity_ns) <= CLOCK_JUMP_NS => {
+                t.max(time_of_validity_ns)
+            }
+            _ => time_of_validity_ns,
+        });
     }
 
     /// The local hazard sensor's newest range to the nearest obstacle ahead, metres (`None`:
@@ -100,9 +118,24 @@ impl Supervisor {
     }
 
     /// The mode at `now_ns` for the rover `cross_track_m` from a path with `margin_m`.
+    ///
+    /// A fix further ahead of `now_ns` than the age limit means this clock went back: its
+    /// age would read 0 until the clock caught up, so a rover whose fixes stopped would drive
+    /// on. It holds instead, latched, until the next fix arrives. (A jump back smaller than
+    /// the limit cannot be told from a fix source whose clock runs ahead; it lengthens the
+    /// time to a stop by at most its size.)
     pub fn evaluate(&mut self, now_ns: u64, cross_track_m: f64, margin_m: f64) -> Mode {
+        if self
+            .last_fix_ns
+            .is_some_and(|t| t.saturating_sub(now_ns) > self.config.max_fix_age_ns)
+        {
+            self.clock_jumped = true;
+        }
         let mode = match self.last_fix_ns {
             None => Mode::Safe(SafeReason::NoFix),
+            Some(t) if self.clock_jumped => Mode::Safe(SafeReason::ClockJump {
+                ahead_ns: t.saturating_sub(now_ns),
+            }),
             Some(t) if now_ns.saturating_sub(t) > self.config.max_fix_age_ns => {
                 Mode::Safe(SafeReason::StaleFix {
                     age_ns: now_ns.saturating_sub(t),

@@ -219,3 +219,58 @@ fn an_obstacle_close_ahead_is_safe_mode_until_it_clears() {
     assert_eq!(sup.evaluate(4_000, 0.0, 0.3), Mode::Drive);
     assert_eq!(sup.safe_entries, 1);
 }
+
+/// Clock jumps (issue 16). Fixes at 2 Hz until 10 s, then the rover's clock jumps. Before this
+/// test the supervisor kept the newest fix time as a maximum and read a fix from the future as
+/// 0 s old: after a 5 s jump back with the fixes stopped, it drove on for 5 s.
+#[test]
+fn a_clock_jump_holds_the_rover_until_fixes_on_the_new_time_line() {
+    let s = 1_000_000_000u64;
+    let tick = s / 10;
+    let fixes_until = |sup: &mut Supervisor, end: u64| {
+        let mut t = s / 2;
+        while t <= end {
+            sup.fix_received(t);
+            assert_eq!(sup.evaluate(t, 0.0, 0.3), Mode::Drive);
+            t += s / 2;
+        }
+    };
+    // Back 5 s, and no fix after: held on the first evaluation, for as long as it lasts.
+    let mut sup = Supervisor::new(SupervisorConfig::default());
+    fixes_until(&mut sup, 10 * s);
+    for k in 1..=60 {
+        let now = 5 * s + k * tick;
+        assert!(
+            matches!(
+                sup.evaluate(now, 0.0, 0.3),
+                Mode::Safe(SafeReason::ClockJump { .. })
+            ),
+            "drove at {now} ns, 5 s after the clock went back"
+        );
+    }
+    // Fixes stamped on the new time line: the first one is fresh, and the rover drives.
+    sup.fix_received(11 * s + tick);
+    assert_eq!(sup.evaluate(11 * s + 2 * tick, 0.0, 0.3), Mode::Drive);
+    // And it still stops 0.8 s after the last of them.
+    assert!(matches!(
+        sup.evaluate(12 * s, 0.0, 0.3),
+        Mode::Safe(SafeReason::StaleFix { .. })
+    ));
+
+    // Back by less than the limit, fixes going on: a fix reordered on the way does not make
+    // the newest older, and the rover keeps driving.
+    let mut sup = Supervisor::new(SupervisorConfig::default());
+    fixes_until(&mut sup, 10 * s);
+    sup.fix_received(9 * s);
+    assert_eq!(sup.evaluate(10 * s + tick, 0.0, 0.3), Mode::Drive);
+
+    // Forward 10 s: every fix looks old, so it holds until one on the new time line arrives.
+    let mut sup = Supervisor::new(SupervisorConfig::default());
+    fixes_until(&mut sup, 10 * s);
+    assert!(matches!(
+        sup.evaluate(20 * s, 0.0, 0.3),
+        Mode::Safe(SafeReason::StaleFix { .. })
+    ));
+    sup.fix_received(20 * s + tick);
+    assert_eq!(sup.evaluate(20 * s + 2 * tick, 0.0, 0.3), Mode::Drive);
+}

@@ -293,7 +293,11 @@ impl DockController {
             estimate.z_m += self.loops[1].error_rate() * age_s;
             estimate.yaw += self.loops[2].error_rate() * age_s;
         }
-        if age_s > self.config.fix_timeout_s {
+        // A fix further ahead of the clock than the timeout: the clock jumped back. Its age
+        // would read 0 until the clock caught up, jets firing on it; it times out instead,
+        // and the next fix (on the new time line) starts the loops afresh.
+        let ahead_s = last.time_ns.saturating_sub(now_ns) as f64 * 1e-9;
+        if age_s > self.config.fix_timeout_s || ahead_s > self.config.fix_timeout_s {
             for l in &mut self.loops {
                 l.reset();
             }
@@ -352,6 +356,26 @@ mod tests {
             setpoint,
         ))
         .unwrap()
+    }
+
+    /// Issue 16: a clock that jumps back 5 s while the fixes stop. Before, the last fix read
+    /// 0 s old until the clock caught up (jets firing on it for 5 s), and every fix stamped on
+    /// the new time line was refused as older than it.
+    #[test]
+    fn a_clock_jump_back_closes_the_jets_and_the_next_fix_starts_afresh() {
+        let ms = 1_000_000u64;
+        let mut c = controller(Design::Ours);
+        let pose = ChaserPose {
+            x_m: 0.2,
+            z_m: -0.855,
+            yaw: 0.0,
+        };
+        c.on_fix(10_000 * ms, pose, [1e-8; 3]).unwrap();
+        assert_eq!(c.command(10_050 * ms).unwrap().mode, Mode::Active);
+        assert_eq!(c.command(5_000 * ms).unwrap().mode, Mode::NoFix);
+        assert_eq!(c.command(5_100 * ms).unwrap().mode, Mode::NoFix);
+        c.on_fix(5_150 * ms, pose, [1e-8; 3]).unwrap();
+        assert_eq!(c.command(5_200 * ms).unwrap().mode, Mode::Active);
     }
 
     #[test]

@@ -307,8 +307,12 @@ impl Follower {
         leader: Option<&LeaderState>,
     ) -> DriveCommand {
         let c = self.config;
-        let fresh = leader
-            .filter(|l| time_ns.saturating_sub(l.last_fused_ns) as f64 * 1e-9 <= c.lost_after_s);
+        // A track fused further ahead of this frame's time than the limit: the clock jumped
+        // back, and the track's age cannot be told; it is not fresh.
+        let fresh = leader.filter(|l| {
+            time_ns.saturating_sub(l.last_fused_ns) as f64 * 1e-9 <= c.lost_after_s
+                && l.last_fused_ns.saturating_sub(time_ns) as f64 * 1e-9 <= c.lost_after_s
+        });
         if let Some(obs) = vetted {
             self.last_bearing_rad = obs.bearing_rad();
         }

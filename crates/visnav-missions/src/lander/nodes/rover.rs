@@ -283,6 +283,14 @@ impl Node for RoverNode {
                 HealthReason::Hazard,
                 format!("obstacle {range_m:.2} m ahead"),
             ),
+            (Some(_), Mode::Safe(SafeReason::ClockJump { ahead_ns })) => (
+                NodeState::SafeMode,
+                HealthReason::StaleFix,
+                format!(
+                    "the last fix is {:.2} s ahead of the clock: the clock jumped back",
+                    ahead_ns as f64 * 1e-9
+                ),
+            ),
         };
         NodeStatus {
             state,
