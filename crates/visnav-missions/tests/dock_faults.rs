@@ -41,14 +41,7 @@ struct Figures {
 }
 
 fn run(fault: Option<DockFault>) -> Figures {
-    let windows: Vec<FaultWindow<DockFault>> = fault
-        .map(|fault| FaultWindow {
-            fault,
-            from_ns: (FROM_S * 1e9) as u64,
-            to_ns: (TO_S * 1e9) as u64,
-        })
-        .into_iter()
-        .collect();
+    let windows = FaultWindow::seconds(fault, FROM_S, TO_S);
     let mut fixes: Vec<(f64, f64, f64)> = Vec::new(); // (time, x, z)
     let mut jets: Vec<(f64, bool)> = Vec::new(); // (time, firing)
     let mut lost: Option<f64> = None;

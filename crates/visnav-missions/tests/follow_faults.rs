@@ -15,14 +15,7 @@ const FROM_S: f64 = 10.0;
 const TO_S: f64 = 11.0;
 
 fn run(fault: Option<FollowFault>) -> MovingRun {
-    let windows: Vec<FaultWindow<FollowFault>> = fault
-        .map(|fault| FaultWindow {
-            fault,
-            from_ns: (FROM_S * 1e9) as u64,
-            to_ns: (TO_S * 1e9) as u64,
-        })
-        .into_iter()
-        .collect();
+    let windows = FaultWindow::seconds(fault, FROM_S, TO_S);
     moving_leader_with_faults(
         FollowScenario::default(),
         FollowerConfig::default(),

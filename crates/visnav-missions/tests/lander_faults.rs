@@ -49,14 +49,7 @@ fn run(fault: Option<LanderFault>) -> Figures {
         ..TraverseScenario::default()
     };
     let (source, localizer) = LanderNode::simulated_parts(scenario.seed).unwrap();
-    let windows = fault
-        .map(|fault| FaultWindow {
-            fault,
-            from_ns: (FROM_S * 1e9) as u64,
-            to_ns: (TO_S * 1e9) as u64,
-        })
-        .into_iter()
-        .collect();
+    let windows = FaultWindow::seconds(fault, FROM_S, TO_S);
     let lander = LanderNode::new(
         Box::new(FaultySource::new(Box::new(source), windows)),
         localizer,

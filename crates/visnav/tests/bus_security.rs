@@ -18,12 +18,13 @@
     reason = "test helpers outside #[test] functions"
 )]
 
+mod support;
 use std::io::{BufRead, BufReader};
-use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+use support::{free_port, wait_for};
 use visnav_bus::node::{Clock, SystemClock};
 use visnav_bus::transport::{Bus, BusConfig, BusPublisher};
 use visnav_bus::{Actuation, ActuatorCommand, Message, NodeId};
@@ -37,14 +38,6 @@ impl Drop for Running {
         let _ = self.0.kill();
         let _ = self.0.wait();
     }
-}
-
-fn free_port() -> u16 {
-    TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
 }
 
 fn node(args: &[&str], log: &Path) -> Running {
@@ -73,17 +66,6 @@ fn collect(child: &mut Running) -> Arc<Mutex<Vec<serde_json::Value>>> {
         }
     });
     lines
-}
-
-fn wait_for(what: &str, timeout: Duration, mut ok: impl FnMut() -> bool) {
-    let deadline = Instant::now() + timeout;
-    while Instant::now() < deadline {
-        if ok() {
-            return;
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    }
-    panic!("timed out waiting for {what}");
 }
 
 /// The rover's view, from its `--jsonl` lines.

@@ -16,6 +16,7 @@
     reason = "test helpers outside #[test] functions"
 )]
 
+mod support;
 use std::io::{Read, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::{Path, PathBuf};
@@ -23,7 +24,8 @@ use std::process::{Child, Command, Stdio};
 use std::sync::Arc;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+use support::{free_port, wait_for};
 use visnav_bus::node::{Clock, Input, SystemClock, recorded_inputs, recorded_outputs};
 use visnav_bus::{Actuation, Message};
 use visnav_io::recording::read_recording;
@@ -31,14 +33,6 @@ use visnav_missions::lander::topics;
 
 /// The process tests share the machine's two cores: one at a time.
 static SERIAL: Mutex<()> = Mutex::new(());
-
-fn free_port() -> u16 {
-    TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
 
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("visnav-proc-{name}-{}", std::process::id()));
@@ -89,17 +83,6 @@ fn fixes_received(rover: &Path) -> Vec<(u64, u64)> {
             _ => None,
         })
         .collect()
-}
-
-fn wait_for(what: &str, timeout: Duration, mut ok: impl FnMut() -> bool) {
-    let deadline = Instant::now() + timeout;
-    while Instant::now() < deadline {
-        if ok() {
-            return;
-        }
-        std::thread::sleep(Duration::from_millis(200));
-    }
-    panic!("timed out waiting for {what}");
 }
 
 fn driving_since(rover: &Path, since_ns: u64, seconds: f64) -> bool {

@@ -15,6 +15,19 @@ pub struct FaultWindow<F> {
 }
 
 impl<F: Copy> FaultWindow<F> {
+    /// `fault` from `from_s` to `to_s` seconds of the node's clock; none for `None` (a
+    /// fault-free run of the same code).
+    pub fn seconds(fault: Option<F>, from_s: f64, to_s: f64) -> Vec<Self> {
+        fault
+            .map(|fault| Self {
+                fault,
+                from_ns: (from_s * 1e9) as u64,
+                to_ns: (to_s * 1e9) as u64,
+            })
+            .into_iter()
+            .collect()
+    }
+
     /// The faults of `windows` on at `now_ns`.
     pub fn active(windows: &[Self], now_ns: u64) -> impl Iterator<Item = F> + '_ {
         windows

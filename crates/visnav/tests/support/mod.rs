@@ -1,0 +1,27 @@
+//! Helpers of the tests that run `visnav node` processes over loopback.
+#![allow(dead_code, reason = "each test file uses the helpers it needs")]
+#![allow(clippy::unwrap_used, clippy::panic, reason = "test helpers")]
+
+use std::net::TcpListener;
+use std::time::{Duration, Instant};
+
+/// A loopback port free now.
+pub fn free_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+/// Polls `ok` every 100-200 ms until it holds; panics naming `what` after `timeout`.
+pub fn wait_for(what: &str, timeout: Duration, mut ok: impl FnMut() -> bool) {
+    let deadline = Instant::now() + timeout;
+    while Instant::now() < deadline {
+        if ok() {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(150));
+    }
+    panic!("timed out waiting for {what}");
+}
