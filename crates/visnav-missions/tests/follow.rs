@@ -153,3 +153,47 @@ fn a_lost_marker_is_searched_for_toward_where_it_was_then_the_follower_stops() {
     assert!((4.0..5.0).contains(&lost_at), "lost at {lost_at} s");
     let _ = sim.drive(visnav_control::follow::DriveCommand::STOP);
 }
+
+/// Issue 16: the frame clock jumps back 5 s and the marker is gone. Before, the track fused
+/// "in the future" read as fresh for the 5 s, and the pursuit drove on toward it.
+#[test]
+fn a_frame_clock_that_jumps_back_does_not_keep_a_stale_track_fresh() {
+    use visnav_missions::follow::experiment::static_scenario;
+    use visnav_missions::follow::{
+        FollowVehicle, Follower, FollowerMode, LeaderSensor, LeaderSensorConfig, SimulatedFollow,
+        Telemetry,
+    };
+    let scenario = static_scenario(0.8, 0.0, 4).unwrap();
+    let mut sim = SimulatedFollow::new(&scenario).unwrap();
+    let sensor = LeaderSensor::new(*sim.camera(), LeaderSensorConfig::default()).unwrap();
+    let mut follower = Follower::new(sensor, FollowerConfig::default()).unwrap();
+    let offset = 10_000_000_000u64;
+    let mut time_ns = 0;
+    for _ in 0..10 {
+        let frame = sim.next_frame().unwrap().unwrap();
+        let telemetry = sim.telemetry().unwrap();
+        time_ns = offset + frame.time_ns;
+        let t = Telemetry {
+            time_ns,
+            ..telemetry
+        };
+        let out = follower.on_frame(&frame.image.view(), time_ns, &t).unwrap();
+        assert_eq!(out.mode, FollowerMode::Following);
+    }
+    let blank = visnav_image::Image::from_vec(640, 480, 1, vec![90u8; 640 * 480]).unwrap();
+    let mut back = time_ns - 5_000_000_000;
+    for _ in 0..40 {
+        back += 50_000_000;
+        let telemetry = Telemetry {
+            time_ns: back,
+            gyro_rad_s: Some(0.0),
+            odometry_m: Some(0.0),
+            ultrasonic_m: None,
+            alive: true,
+        };
+        let out = follower.on_frame(&blank.view(), back, &telemetry).unwrap();
+        assert_eq!(out.command.forward_m_s, 0.0, "{out:?}");
+        assert_ne!(out.mode, FollowerMode::Following, "{out:?}");
+    }
+    let _ = sim.drive(visnav_control::follow::DriveCommand::STOP);
+}
