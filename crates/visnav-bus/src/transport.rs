@@ -407,7 +407,7 @@ impl ZenohTransport {
 
 /// How long a closing [`ZenohTransport`] waits between undeclaring its subscriptions and
 /// closing its session.
-pub const CLOSE_GRACE: Duration = Duration::from_millis(100);
+pub const CLOSE_GRACE: Duration = Duration::from_millis(250);
 
 impl Drop for ZenohTransport {
     /// Zenoh's session close empties its key tables before it closes its links, so a packet
