@@ -114,6 +114,9 @@ fn stats_line(child: Child) -> serde_json::Value {
     serde_json::from_str(text.lines().last().unwrap_or("{}")).unwrap()
 }
 
+/// How long after an outage begins a packet already on its way may still arrive, ns.
+const IN_FLIGHT_NS: u64 = 300_000_000;
+
 /// The supervisor's staleness limit, as the rover node runs it.
 const MAX_FIX_AGE_NS: u64 = 800_000_000;
 
@@ -154,9 +157,11 @@ fn stop_after_outage(rover: &Path, cut_ns: u64) -> (f64, f64) {
         }
     }
     assert_eq!(drove_stale, 0, "drive commands issued on a stale fix");
+    // A fix already on its way when the outage began may still arrive just after it (the
+    // same allowance the partition test gives the link): the rover rightly drives on it.
     let last = fixes
         .iter()
-        .filter(|(t, _)| *t < cut_ns)
+        .filter(|(t, _)| *t < cut_ns + IN_FLIGHT_NS)
         .map(|(_, tov)| *tov)
         .max()
         .expect("fixes before the outage");
@@ -475,7 +480,7 @@ fn a_partition_between_lander_and_rover_stops_the_rover_until_the_link_heals() {
     // Nothing reaches the rover from the lander while the link is down.
     let during: Vec<_> = fixes_received(&rover_file)
         .into_iter()
-        .filter(|(t, _)| *t > cut_ns + 300_000_000)
+        .filter(|(t, _)| *t > cut_ns + IN_FLIGHT_NS)
         .collect();
     assert!(
         during.is_empty(),
