@@ -109,6 +109,15 @@ pub(crate) fn fft_is_faster(tw: usize, th: usize, ww: usize, wh: usize) -> bool 
 /// Weight of one FFT butterfly operation against one product of the direct kernel.
 const FFT_WEIGHT: f64 = 6.0;
 
+/// Which of the correlator's spectra a forward transform fills.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Spectrum {
+    /// The template's, kept while the template does not change.
+    Template,
+    /// The search window's, made anew for every window.
+    Window,
+}
+
 impl FftCorrelator {
     fn plan(&mut self, n1: usize, n2: usize) {
         if self.size == (n1, n2) && self.row_fwd.is_some() {
@@ -123,8 +132,8 @@ impl FftCorrelator {
     }
 
     /// The 2-D forward transform of `rows` rows of `w` real values (zero-padded to the plan's
-    /// size), left transposed in `out` (column `c` at `out[c * n2..]`).
-    fn forward(&mut self, src: &[f32], w: usize, rows: usize, out_is_template: bool) {
+    /// size), left transposed in the spectrum `into` (column `c` at `[c * n2..]`).
+    fn forward(&mut self, src: &[f32], w: usize, rows: usize, into: Spectrum) {
         let (n1, n2) = self.size;
         let (Some(row), Some(col)) = (self.row_fwd.clone(), self.col_fwd.clone()) else {
             return;
@@ -144,10 +153,9 @@ impl FftCorrelator {
             .max(col.get_inplace_scratch_len());
         self.scratch.resize(need, Complex::default());
         row.process_with_scratch(&mut self.buf, &mut self.scratch);
-        let out = if out_is_template {
-            &mut self.template_spectrum
-        } else {
-            &mut self.transposed
+        let out = match into {
+            Spectrum::Template => &mut self.template_spectrum,
+            Spectrum::Window => &mut self.transposed,
         };
         out.clear();
         out.resize(n1 * n2, Complex::default());
@@ -178,10 +186,10 @@ impl FftCorrelator {
         self.plan(n1, n2);
         let key = (template_generation, n1, n2);
         if self.template_key != Some(key) {
-            self.forward(tmpl, tw, th, true);
+            self.forward(tmpl, tw, th, Spectrum::Template);
             self.template_key = Some(key);
         }
-        self.forward(win, ww, wh, false);
+        self.forward(win, ww, wh, Spectrum::Window);
         // F(I) conj(F(T)), only for the output columns' spectra after the column inverse.
         for (w, t) in self.transposed.iter_mut().zip(&self.template_spectrum) {
             *w *= t.conj();
