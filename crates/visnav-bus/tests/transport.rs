@@ -7,17 +7,11 @@
     reason = "test helpers outside #[test] functions"
 )]
 
+mod support;
 use std::time::{Duration, Instant};
+use support::free_port;
 use visnav_bus::transport::{Bus, BusConfig, BusPublisher, BusSubscriber, key};
 use visnav_bus::{Message, NodeId, canonical};
-
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
 
 /// Two peers on loopback, the second connected to the first, and a publisher/subscriber pair
 /// that has exchanged one packet (so the subscription has propagated).

@@ -8,17 +8,11 @@
     reason = "test helpers outside #[test] functions"
 )]
 
+mod support;
 use std::time::{Duration, Instant};
+use support::free_port;
 use visnav_bus::transport::{Bus, BusConfig, key};
 use visnav_bus::{Message, NodeId, canonical};
-
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
 
 /// Zenoh's ERROR events in this test process, with their messages.
 static ZENOH_ERRORS: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());

@@ -27,6 +27,25 @@ fn inputs(target: &str, prefix: &str) -> Vec<(String, Vec<u8>)> {
     found
 }
 
+/// Each `recording/{prefix}*` input, read, is an incomplete recording whose reason for stopping
+/// says `reason` (or an error), and its fuzz body does not panic.
+fn recordings_stop_as_damage(prefix: &str, reason: &str) {
+    for (name, bytes) in inputs("recording", prefix) {
+        let rec = visnav_io::recording::parse_recording(&bytes, Path::new(&name));
+        if let Ok(rec) = &rec {
+            assert!(!rec.complete, "{name}");
+            assert!(
+                rec.stopped_because
+                    .as_deref()
+                    .is_some_and(|w| w.contains(reason)),
+                "{name}: {:?}",
+                rec.stopped_because
+            );
+        }
+        visnav_fuzz::recording(&bytes);
+    }
+}
+
 /// serde_json's default float parser can be 1 ulp off (0.22222222226179938 read as
 /// ...936): a scenario written as JSON and read back was not the same scenario. Fixed by
 /// serde_json's `float_roundtrip` feature in the workspace.
@@ -54,20 +73,7 @@ fn scenario_floats_survive_a_json_round_trip() {
 /// sees it.
 #[test]
 fn a_record_length_past_the_file_is_damage_not_an_overflow() {
-    for (name, bytes) in inputs("recording", "record-length-overflows") {
-        let rec = visnav_io::recording::parse_recording(&bytes, Path::new(&name));
-        if let Ok(rec) = &rec {
-            assert!(!rec.complete, "{name}");
-            assert!(
-                rec.stopped_because
-                    .as_deref()
-                    .is_some_and(|w| w.contains("more than the file holds")),
-                "{name}: {:?}",
-                rec.stopped_because
-            );
-        }
-        visnav_fuzz::recording(&bytes);
-    }
+    recordings_stop_as_damage("record-length-overflows", "more than the file holds");
 }
 
 /// An attachment record whose name, media type and data lengths add up to more than the record
@@ -75,20 +81,7 @@ fn a_record_length_past_the_file_is_damage_not_an_overflow() {
 /// panic in every build. Fixed in `visnav_io::recording`: such an attachment is damage.
 #[test]
 fn an_attachment_whose_lengths_overrun_it_is_damage_not_a_panic() {
-    for (name, bytes) in inputs("recording", "attachment-overruns") {
-        let rec = visnav_io::recording::parse_recording(&bytes, Path::new(&name));
-        if let Ok(rec) = &rec {
-            assert!(!rec.complete, "{name}");
-            assert!(
-                rec.stopped_because
-                    .as_deref()
-                    .is_some_and(|w| w.contains("attachment")),
-                "{name}: {:?}",
-                rec.stopped_because
-            );
-        }
-        visnav_fuzz::recording(&bytes);
-    }
+    recordings_stop_as_damage("attachment-overruns", "attachment");
 }
 
 /// A chunk cut by the end of the file made the mcap reader's chunk reader underflow

@@ -5,26 +5,10 @@
     reason = "test helpers outside #[test] functions"
 )]
 
+mod support;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-
-fn visnav(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_visnav"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn realdata() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/realdata")
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("visnav-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use support::{realdata, tmp, visnav};
 
 fn json(out: &Output) -> serde_json::Value {
     assert!(

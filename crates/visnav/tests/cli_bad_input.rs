@@ -10,26 +10,10 @@
     reason = "test helpers outside #[test] functions"
 )]
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn visnav(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_visnav"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("visnav-bad-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn realdata() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/realdata")
-}
+mod support;
+use std::path::PathBuf;
+use std::process::Output;
+use support::{realdata, tmp, visnav};
 
 /// The tutorial image with six DICT_6X6_250 markers (as in cli.rs).
 fn good_image() -> PathBuf {

@@ -6,22 +6,8 @@
     reason = "test helpers outside #[test] functions"
 )]
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn visnav(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_visnav"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("visnav-dock-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+mod support;
+use support::{tmp, visnav};
 
 /// The default dock scenario's camera as an OpenCV FileStorage YAML.
 const CAMERA_YML: &str = "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 800., 0., 319.5, 0., 800., 239.5, 0., 0., 1. ]\ndistortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n   data: [ 0., 0., 0., 0., 0. ]\n";

@@ -3,22 +3,8 @@
 //! truth; a missing calibration and an empty folder are clear errors.
 #![allow(clippy::unwrap_used, clippy::expect_used, reason = "test")]
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn visnav(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_visnav"))
-        .args(args)
-        .output()
-        .expect("running visnav")
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("visnav-follow-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+mod support;
+use support::{tmp, visnav};
 
 /// The follow scenario's camera as OpenCV's calibration sample writes it.
 const CALIBRATION: &str = "%YAML:1.0
