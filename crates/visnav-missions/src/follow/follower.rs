@@ -6,6 +6,7 @@
 
 use super::sensor::{LeaderFix, LeaderSensor};
 use super::vehicle::Telemetry;
+use crate::common::RepeatedFrames;
 use anyhow::Result;
 use nalgebra::Vector2;
 use serde::Serialize;
@@ -150,10 +151,8 @@ pub struct Follower {
     last_time_ns: Option<u64>,
     mode: FollowerMode,
     last_bearing_rad: f64,
-    /// The previous frame's pixels (a frozen camera repeats them exactly).
-    previous: Vec<u8>,
-    /// Frames refused as repeats of the one before.
-    frozen_frames: u64,
+    /// Frames that repeat the one before (a frozen camera).
+    repeated: RepeatedFrames,
 }
 
 impl std::fmt::Debug for Follower {
@@ -182,31 +181,8 @@ impl Follower {
             last_time_ns: None,
             mode: FollowerMode::Acquiring,
             last_bearing_rad: 0.0,
-            previous: Vec::new(),
-            frozen_frames: 0,
+            repeated: RepeatedFrames::default(),
         })
-    }
-
-    /// Frames refused so far because they repeated the one before exactly (a frozen camera).
-    pub fn frozen_frames(&self) -> u64 {
-        self.frozen_frames
-    }
-
-    /// Whether `image` repeats the previous frame exactly; remembers it for the next.
-    fn repeats_previous(&mut self, image: &ImageView<'_, u8>) -> bool {
-        let len = image.row_len() * image.height() as usize;
-        let same = self.previous.len() == len
-            && image
-                .rows()
-                .zip(self.previous.chunks_exact(image.row_len().max(1)))
-                .all(|(a, b)| a == b);
-        if !same {
-            self.previous.clear();
-            for row in image.rows() {
-                self.previous.extend_from_slice(row);
-            }
-        }
-        same
     }
 
     /// The sensor.
@@ -258,8 +234,7 @@ impl Follower {
         // A real sensor never repeats a frame exactly: a frozen camera's marker is not a
         // sighting (the follower coasts on its track, then searches and stops as for a lost
         // marker, instead of chasing where the leader was).
-        let fix = if self.repeats_previous(image) {
-            self.frozen_frames += 1;
+        let fix = if self.repeated.repeats(image) {
             None
         } else {
             self.sensor.observe(image, time_ns)?

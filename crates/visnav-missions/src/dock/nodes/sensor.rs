@@ -62,7 +62,7 @@ pub struct DockSensorNode {
     failures: u64,
     /// Frames in a row with no fix.
     failing: u64,
-    previous: Option<visnav_image::Image<u8>>,
+    repeated: crate::common::RepeatedFrames,
 }
 
 /// Frames in a row with no fix after which the sensor reports its camera lost.
@@ -88,7 +88,7 @@ impl DockSensorNode {
             fixes: 0,
             failures: 0,
             failing: 0,
-            previous: None,
+            repeated: crate::common::RepeatedFrames::default(),
         }
     }
 
@@ -159,15 +159,13 @@ impl Node for DockSensorNode {
             Err(e) => return self.failed(format!("camera: {e:#}")),
         };
         // A real sensor never gives the same image twice: the camera has stopped.
-        if self.previous.as_ref() == Some(&frame.image) {
+        if self.repeated.repeats(&frame.image.view()) {
             return self.failed(format!(
                 "{}: the frame is identical to the previous one (a frozen camera)",
                 self.camera.describe()
             ));
         }
-        let fixed = self.sensor.fix(&frame.image.view());
-        self.previous = Some(frame.image);
-        match fixed {
+        match self.sensor.fix(&frame.image.view()) {
             Ok(fix) => {
                 self.fixes += 1;
                 self.failing = 0;
