@@ -25,50 +25,70 @@ fn run(fault: Option<FollowFault>) -> MovingRun {
     .unwrap()
 }
 
-#[test]
-fn every_follow_camera_fault_is_held_safely_and_recovered_from() {
-    let baseline = run(None);
+/// The fault-free run, made once for the tests of this file (they run on parallel threads).
+fn baseline() -> &'static MovingRun {
+    static BASELINE: std::sync::OnceLock<MovingRun> = std::sync::OnceLock::new();
+    BASELINE.get_or_init(|| {
+        let baseline = run(None);
+        eprintln!("no fault: {:?}", baseline.figures);
+        baseline
+    })
+}
+
+/// A fault that takes the marker away for the window: held safely, then followed again.
+fn assert_held_and_recovered(name: &str, fault: FollowFault) {
+    let baseline = baseline();
     let b = &baseline.figures;
-    eprintln!("no fault: {b:?}");
-    assert_eq!(b.frames_seen, b.frames);
     let in_window = baseline
         .trace
         .iter()
         .filter(|s| (FROM_S..TO_S).contains(&(s.time_s + 1e-9)))
         .count();
     let lost_after_s = FollowerConfig::default().lost_after_s;
-    for (name, fault) in [
-        ("frozen camera", FollowFault::FrozenCamera),
-        ("dropped frames", FollowFault::DroppedFrames),
-        ("marker hidden", FollowFault::HiddenMarker),
-    ] {
-        let r = run(Some(fault));
-        let f = &r.figures;
-        // Forward speed commanded once the track was older than the follower's limit.
-        let stale_speed = r
-            .trace
-            .iter()
-            .filter(|s| s.time_s > FROM_S + lost_after_s + 0.06 && s.time_s < TO_S)
-            .map(|s| s.forward_m_s)
-            .fold(0.0, f64::max);
-        eprintln!("{name}: {f:?}; forward speed on a stale track {stale_speed} m/s");
-        // Exactly the frames of the window unseen: none during it, every one after it.
-        assert_eq!(f.frames - f.frames_seen, in_window, "{name}");
-        assert_eq!(stale_speed, 0.0, "{name}");
-        assert!(!f.ended_lost, "{name}: never found the leader again");
-        assert!(
-            f.min_gap_m >= b.min_gap_m - 0.01,
-            "{name}: gap {:.3} m",
-            f.min_gap_m
-        );
-        assert!(
-            f.path_error_rms_m <= b.path_error_rms_m + 0.005,
-            "{name}: {:.4} m RMS off the trail ({:.4} without the fault)",
-            f.path_error_rms_m,
-            b.path_error_rms_m
-        );
-    }
+    let r = run(Some(fault));
+    let f = &r.figures;
+    // Forward speed commanded once the track was older than the follower's limit.
+    let stale_speed = r
+        .trace
+        .iter()
+        .filter(|s| s.time_s > FROM_S + lost_after_s + 0.06 && s.time_s < TO_S)
+        .map(|s| s.forward_m_s)
+        .fold(0.0, f64::max);
+    eprintln!("{name}: {f:?}; forward speed on a stale track {stale_speed} m/s");
+    // Exactly the frames of the window unseen: none during it, every one after it.
+    assert_eq!(f.frames - f.frames_seen, in_window, "{name}");
+    assert_eq!(stale_speed, 0.0, "{name}");
+    assert!(!f.ended_lost, "{name}: never found the leader again");
+    assert!(
+        f.min_gap_m >= b.min_gap_m - 0.01,
+        "{name}: gap {:.3} m",
+        f.min_gap_m
+    );
+    assert!(
+        f.path_error_rms_m <= b.path_error_rms_m + 0.005,
+        "{name}: {:.4} m RMS off the trail ({:.4} without the fault)",
+        f.path_error_rms_m,
+        b.path_error_rms_m
+    );
+}
+
+#[test]
+fn the_fault_free_run_sees_the_marker_in_every_frame() {
+    let b = &baseline().figures;
+    assert_eq!(b.frames_seen, b.frames);
+}
+
+#[test]
+fn a_frozen_camera_or_dropped_frames_are_held_safely_and_recovered_from() {
+    assert_held_and_recovered("frozen camera", FollowFault::FrozenCamera);
+    assert_held_and_recovered("dropped frames", FollowFault::DroppedFrames);
+}
+
+#[test]
+fn a_hidden_marker_is_held_safely_and_recovered_from_and_a_glint_changes_nothing() {
+    assert_held_and_recovered("marker hidden", FollowFault::HiddenMarker);
     // A sun glint in view: not a marker, nothing changes.
+    let b = &baseline().figures;
     let r = run(Some(FollowFault::Glint {
         centre_px: [120.0, 100.0],
         radius_px: 6.0,

@@ -159,27 +159,48 @@ fn assert_holds_and_recovers(name: &str, fault: LanderFault, baseline: &Figures)
     assert!(f.arrived, "{name}: did not arrive");
 }
 
-/// One test, so the fault-free run is made once.
+/// The fault-free run, made once for the tests of this file (they run on parallel threads).
+fn baseline() -> &'static Figures {
+    static BASELINE: std::sync::OnceLock<Figures> = std::sync::OnceLock::new();
+    BASELINE.get_or_init(|| {
+        let baseline = run(None);
+        eprintln!("no fault: {baseline:?}");
+        baseline
+    })
+}
+
 #[test]
-fn every_lander_fault_is_noticed_held_and_recovered_from_and_glints_make_no_wrong_fix() {
-    let baseline = run(None);
-    eprintln!("no fault: {baseline:?}");
+fn the_fault_free_traverse_fixes_throughout_and_arrives() {
+    let baseline = baseline();
     assert!(baseline.arrived && baseline.fixes_during >= 7);
     assert!(baseline.lander_lost_after_s.is_none());
+}
+
+#[test]
+fn a_camera_that_freezes_drops_or_duplicates_frames_is_noticed_held_and_recovered_from() {
     for (name, fault) in [
         ("frozen camera", LanderFault::FrozenCamera),
         ("dropped frames", LanderFault::DroppedFrames),
         ("duplicated frames", LanderFault::DuplicatedFrames),
+    ] {
+        assert_holds_and_recovers(name, fault, baseline());
+    }
+}
+
+#[test]
+fn a_stuck_board_or_an_occluded_led_is_noticed_held_and_recovered_from() {
+    for (name, fault) in [
         ("stuck marker board", LanderFault::StuckBoard),
         ("occluded middle LED", LanderFault::OccludedLed(1)),
     ] {
-        assert_holds_and_recovers(name, fault, &baseline);
+        assert_holds_and_recovers(name, fault, baseline());
     }
-    glints(&baseline);
 }
 
 /// Sun glints that look like LEDs.
-fn glints(baseline: &Figures) {
+#[test]
+fn sun_glints_that_look_like_leds_make_no_wrong_fix() {
+    let baseline = baseline();
     let glint = |flashing| LanderFault::Glint {
         camera: 0,
         centre_px: [300.0, 250.0],
