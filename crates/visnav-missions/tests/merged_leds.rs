@@ -244,14 +244,23 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
     // placements (issue 11's goal is 2x; 3.61 before the shares of a merged blob followed
     // the inverse square of each LED's range and the detector's deblending modelled a merged
     // neighbour as the elongated spot it is; the worst, 3.5 m with the line aimed at a camera,
-    // is a lone spot 4 px from a merged pair whose tails still pull it by 0.09 px); position
-    // NEES mean 0.41 against the pair fit's 0.40 (both conservative alike: the blobs' assumed
-    // 0.05 px against the detector's 0.02-0.03).
+    // is a lone spot 4 px from a merged pair whose tails still pull it by 0.09 px, 2.43 with
+    // the learned centroid noise); position NEES mean 2.30 against the pair fit's 2.09
+    // (3 is honest for three degrees of freedom; 0.41 and 0.40 with the fixed 0.05 px the
+    // localizer assumed before it learned the noise from the epipolar gaps).
+    let dof = 3.0 * nees.len() as f64;
+    let half_width = 1.96 * (2.0 * dof).sqrt() / nees.len() as f64;
+    eprintln!(
+        "95 % bounds of an honest mean NEES over {}: {:.2}..{:.2}",
+        nees.len(),
+        3.0 - half_width,
+        3.0 + half_width
+    );
     assert_eq!(failed, 0);
     assert_eq!(wrong, 0);
-    assert!(worst_ratio < 2.6, "{worst_ratio}");
-    assert!((0.35..0.55).contains(&mean_nees), "{mean_nees}");
-    assert!(mean_nees / unmerged_mean_nees < 1.5);
+    assert!(worst_ratio < 2.5, "{worst_ratio}");
+    assert!((2.0..2.6).contains(&mean_nees), "{mean_nees}");
+    assert!(mean_nees / unmerged_mean_nees < 1.25);
 }
 
 #[test]

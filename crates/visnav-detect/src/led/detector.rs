@@ -1193,7 +1193,9 @@ fn fit_two_spots<S: Source>(
     sigma2: f64,
 ) -> Option<TwoSpots> {
     use nalgebra::{SMatrix, SVector};
-    let mut pixels = Vec::with_capacity((window.x1 - window.x0 + 1) * (window.y1 - window.y0 + 1));
+    let (w, h) = (window.x1 - window.x0 + 1, window.y1 - window.y0 + 1);
+    // Pixels as (column, row) offsets in the window and value.
+    let mut pixels = Vec::with_capacity(w * h);
     for y in window.y0..=window.y1 {
         for x in window.x0..=window.x1 {
             if labels
@@ -1202,10 +1204,14 @@ fn fit_two_spots<S: Source>(
             {
                 continue;
             }
-            pixels.push((x as f64, y as f64, f64::from(source.value(x, y))));
+            pixels.push((x - window.x0, y - window.y0, f64::from(source.value(x, y))));
         }
     }
     let peak = pixels.iter().map(|p| p.2).fold(0.0, f64::max);
+    // A round Gaussian is separable: per spot, one exponential per column and one per row
+    // of the window instead of one per pixel.
+    let mut gx = vec![[0.0; 2]; w];
+    let mut gy = vec![[0.0; 2]; h];
     // Parameters: amplitude, x, y of each spot, then the level.
     let mut p = SVector::<f64, 7>::from_column_slice(&[
         peak * shares[0] * 1.5,
@@ -1218,15 +1224,26 @@ fn fit_two_spots<S: Source>(
     ]);
     let inv = 1.0 / (2.0 * sigma2);
     for _ in 0..12 {
+        for k in 0..2 {
+            for (i, g) in gx.iter_mut().enumerate() {
+                let d = (window.x0 + i) as f64 - p[3 * k + 1];
+                g[k] = (-d * d * inv).exp();
+            }
+            for (i, g) in gy.iter_mut().enumerate() {
+                let d = (window.y0 + i) as f64 - p[3 * k + 2];
+                g[k] = (-d * d * inv).exp();
+            }
+        }
         let mut jtj = SMatrix::<f64, 7, 7>::zeros();
         let mut jtr = SVector::<f64, 7>::zeros();
-        for &(x, y, v) in &pixels {
+        for &(xi, yi, v) in &pixels {
+            let (x, y) = ((window.x0 + xi) as f64, (window.y0 + yi) as f64);
             let mut j = SVector::<f64, 7>::zeros();
             let mut model = p[6];
             for k in 0..2 {
                 let (a, cx, cy) = (p[3 * k], p[3 * k + 1], p[3 * k + 2]);
                 let (dx, dy) = (x - cx, y - cy);
-                let g = (-(dx * dx + dy * dy) * inv).exp();
+                let g = gx[xi][k] * gy[yi][k];
                 model += a * g;
                 j[3 * k] = g;
                 j[3 * k + 1] = a * g * dx * 2.0 * inv;
@@ -1234,9 +1251,15 @@ fn fit_two_spots<S: Source>(
             }
             j[6] = 1.0;
             let r = v - model;
-            jtj += j * j.transpose();
+            // The upper triangle only; the lower is filled once per iteration.
+            for a in 0..7 {
+                for b in a..7 {
+                    jtj[(a, b)] += j[a] * j[b];
+                }
+            }
             jtr += j * r;
         }
+        jtj.fill_lower_triangle_with_upper_triangle();
         let step = jtj.cholesky()?.solve(&jtr);
         p += step;
         if !p.iter().all(|v| v.is_finite()) {

@@ -1,4 +1,19 @@
 //! The lander's localizer: LED detection in both on/off pairs and the stereo line fit.
+//!
+//! **Centroid noise, learned.** A fix's covariance is only as honest as the centroid noise
+//! it assumes, and that noise depends on the camera, the spots' size and brightness and the
+//! detector: no constant suits every head. The localizer measures it instead. Each LED that
+//! a fix matched between the two images gives its epipolar residual, the signed distance in
+//! pixels of its right centroid from the left one's epipolar line: noise of both centroids
+//! across that line, variance `2 sigma^2` for an isotropic `sigma` per axis, about a mean
+//! that is the calibration's own epipolar error (a rotation error of 0.01 deg moves every
+//! residual by 0.12 px alike; that is a bias of the head, not noise of the centroids). The
+//! running variance of those residuals about their running mean, forgetting old ones slowly
+//! and starting from a conservative prior, is the `sigma` every later fix's covariance uses
+//! ([`LanderLocalizer::centroid_sigma_px`]).
+//! On the simulator's lander sweep the detector's centroids are off by 0.016 px RMS per axis;
+//! the fixed 0.05 px assumed before made every covariance ten times too large (position
+//! NEES 0.32 where 3 is honest).
 
 use anyhow::{Context, Result, anyhow, bail};
 use nalgebra::Point2;
@@ -56,6 +71,61 @@ pub struct LanderLocalizer {
     merged: MergedLineFitter,
     left_px: Vec<Point2<f64>>,
     right_px: Vec<Point2<f64>>,
+    noise: CentroidNoise,
+}
+
+/// The centroid noise per axis before any gap is measured, pixels (conservative: about three
+/// times the detector's on the simulator).
+const PRIOR_SIGMA_PX: f64 = 0.05;
+/// The prior's weight, in gaps.
+const PRIOR_GAPS: f64 = 6.0;
+/// Each new gap scales the weight of the older ones by this (a memory of about 200 gaps,
+/// some 70 sets: the noise follows the spots as the rover's range changes).
+const FORGET: f64 = 0.995;
+/// The centroid noise the fits are configured with; their covariances scale with the square
+/// of the learned noise over this.
+const CONFIGURED_SIGMA_PX: f64 = PRIOR_SIGMA_PX;
+
+/// The running estimate of the centroid noise from the epipolar residuals of matched LEDs
+/// (see the [module docs](self)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct CentroidNoise {
+    /// Forgetting count of residuals.
+    count: f64,
+    /// Their forgetting mean, px.
+    mean: f64,
+    /// Forgetting sum of squared deviations from the mean, px^2.
+    scatter: f64,
+}
+
+impl CentroidNoise {
+    const fn new() -> Self {
+        Self {
+            count: 0.0,
+            mean: 0.0,
+            scatter: 0.0,
+        }
+    }
+
+    fn sigma_px(&self) -> f64 {
+        // A residual holds two centroids' noise; the mean took one degree of freedom.
+        let dof = (self.count - 1.0).max(0.0);
+        let prior = PRIOR_GAPS * PRIOR_SIGMA_PX * PRIOR_SIGMA_PX;
+        ((prior + 0.5 * self.scatter) / (PRIOR_GAPS + dof)).sqrt()
+    }
+
+    /// West's weighted update of the mean and the scatter, older residuals weighted down.
+    fn add(&mut self, residual_px: f64) {
+        if !residual_px.is_finite() {
+            return;
+        }
+        self.count *= FORGET;
+        self.scatter *= FORGET;
+        self.count += 1.0;
+        let d = residual_px - self.mean;
+        self.mean += d / self.count;
+        self.scatter += d * (residual_px - self.mean);
+    }
 }
 
 impl LanderLocalizer {
@@ -75,7 +145,33 @@ impl LanderLocalizer {
                 .context("merged-LED line fitter")?,
             left_px: Vec::with_capacity(8),
             right_px: Vec::with_capacity(8),
+            noise: CentroidNoise::new(),
         })
+    }
+
+    /// The centroid noise per axis the next fix's covariance assumes, pixels: learned from
+    /// the epipolar gaps of the LEDs earlier fixes matched (see the [module docs](self)).
+    pub fn centroid_sigma_px(&self) -> f64 {
+        self.noise.sigma_px()
+    }
+
+    /// A fix from the pair fit with its covariance at the learned noise, the noise then
+    /// learning from the epipolar residuals of the fix's own LEDs (after, so a fix's
+    /// covariance does not depend on its own residuals).
+    fn learned(&mut self, mut fix: LineFix) -> LineFix {
+        let scale = (self.noise.sigma_px() / CONFIGURED_SIGMA_PX).powi(2);
+        for row in &mut fix.covariance {
+            for v in row {
+                *v *= scale;
+            }
+        }
+        let points = &self.localizer.last_matches().points;
+        for k in fix.candidates {
+            if let Some(p) = points.get(k) {
+                self.noise.add(p.epipolar_residual_px);
+            }
+        }
+        fix
     }
 
     /// The left camera's LED spots of the last detection (mean peak and pixel count of its
@@ -96,9 +192,10 @@ impl LanderLocalizer {
 
     /// The blobs of the last set as the merged-LED fit sees them: `[left, right]`.
     pub fn last_observations(&self) -> [Vec<SpotObservation>; 2] {
+        let sigma = self.noise.sigma_px();
         [
-            observations(self.left.last()),
-            observations(self.right.last()),
+            observations(self.left.last(), sigma),
+            observations(self.right.last(), sigma),
         ]
     }
 
@@ -153,7 +250,7 @@ impl LanderLocalizer {
             match self.localizer.fix(&self.left_px, &self.right_px) {
                 Ok(fix) => {
                     return Ok(SetFix {
-                        fix,
+                        fix: self.learned(fix),
                         mode: FixMode::Pair,
                     });
                 }
@@ -172,8 +269,9 @@ impl LanderLocalizer {
                 ),
             };
         }
-        let left = observations(self.left.last());
-        let right = observations(self.right.last());
+        let sigma = self.noise.sigma_px();
+        let left = observations(self.left.last(), sigma);
+        let right = observations(self.right.last(), sigma);
         match self.merged.fit(&left, &right) {
             Ok(m) => Ok(SetFix {
                 fix: m.fix,
@@ -216,13 +314,15 @@ impl LanderLocalizer {
             self.left_px.push(lp);
             self.right_px.push(rp);
         }
-        Ok(self.localizer.fix(&self.left_px, &self.right_px)?)
+        let fix = self.localizer.fix(&self.left_px, &self.right_px)?;
+        Ok(self.learned(fix))
     }
 }
 
 /// The blobs of one image as observations for the merged-LED fit: every blob that was not
-/// split from a merged region, and every merged region (split or not) as one blob.
-fn observations(d: &Detections) -> Vec<SpotObservation> {
+/// split from a merged region, and every merged region (split or not) as one blob, with
+/// centroid noise `sigma_px` per axis (more for a crowded one).
+fn observations(d: &Detections, sigma_px: f64) -> Vec<SpotObservation> {
     let radius = |b: &visnav_detect::led::BoundingBox| {
         0.5 * f64::from(b.width).hypot(f64::from(b.height)) + 1.0
     };
@@ -245,10 +345,9 @@ fn observations(d: &Detections) -> Vec<SpotObservation> {
             radius_px: radius(&m.bbox),
         }))
         .collect();
-    // The detector's centroid noise (0.03 px RMS on the lander's sweep) with a margin; a
-    // blob with another within NEAR_PX shares its window with that one's tails, which the
-    // detector models and removes, but not perfectly (0.08 px: the merged sweep's NEES then
-    // matches the pair fit's).
+    // A blob with another within NEAR_PX shares its window with that one's tails, which the
+    // detector models and removes, but not perfectly (CROWDED_NOISE times the noise: the
+    // merged sweep's NEES then matches the pair fit's).
     let centres: Vec<[f64; 2]> = out.iter().map(|o| o.centroid_px).collect();
     for (i, o) in out.iter_mut().enumerate() {
         let nearest = centres
@@ -257,7 +356,11 @@ fn observations(d: &Detections) -> Vec<SpotObservation> {
             .filter(|&(j, _)| j != i)
             .map(|(_, c)| (c[0] - o.centroid_px[0]).hypot(c[1] - o.centroid_px[1]))
             .fold(f64::INFINITY, f64::min);
-        o.sigma_px = if nearest < NEAR_PX { 0.08 } else { 0.05 };
+        o.sigma_px = if nearest < NEAR_PX {
+            CROWDED_NOISE * sigma_px
+        } else {
+            sigma_px
+        };
     }
     out
 }
@@ -265,6 +368,9 @@ fn observations(d: &Detections) -> Vec<SpotObservation> {
 /// Centroids closer than this (pixels) disturb each other's windows (margin 2 px each side
 /// plus the spots' tails).
 const NEAR_PX: f64 = 9.0;
+
+/// A crowded blob's centroid noise over a lone one's.
+const CROWDED_NOISE: f64 = 1.6;
 
 /// A detected LED's centroid as a point.
 fn blob_px(b: &visnav_detect::led::LedBlob) -> Point2<f64> {

@@ -48,7 +48,7 @@ use super::line::{LineConstellation, LineFix, solve_line};
 use nalgebra::{Matrix2, Matrix3, Point2, Point3, SMatrix, SVector, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 use std::ops::AddAssign;
-use visnav_geom::StereoRig;
+use visnav_geom::{MidpointTriangulation, StereoRig};
 
 /// A blob one camera saw: one LED's spot or several LEDs' spots merged.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -199,14 +199,10 @@ fn image_hypotheses(blobs: usize, max_omissions: usize) -> Vec<(Assignment, usiz
     out
 }
 
-/// What the Levenberg-Marquardt fit varies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Freedom {
-    /// `P` and `O`: five parameters.
-    Pose,
-    /// `P`, `O`, `lbm` and `lmf`: seven.
-    PoseAndSpacing,
-}
+/// Parameters of the pose fit: `P` and `O` (five).
+const POSE: usize = 5;
+/// Parameters of the spacing fit: `P`, `O`, `lbm` and `lmf` (seven).
+const POSE_AND_SPACING: usize = 7;
 
 /// The state of a fit.
 #[derive(Debug, Clone, Copy)]
@@ -233,11 +229,12 @@ impl LineState {
         [t1, self.o.cross(&t1)]
     }
 
-    fn step(&self, d: &SVector<f64, 7>, freedom: Freedom) -> Self {
+    /// The state moved by `d`: the pose's five parameters and, with seven, the spacing.
+    fn step<const N: usize>(&self, d: &SVector<f64, N>) -> Self {
         let [t1, t2] = self.tangents();
         let o = (self.o + t1 * d[3] + t2 * d[4]).normalize();
         let mut s = self.s;
-        if freedom == Freedom::PoseAndSpacing {
+        if N == POSE_AND_SPACING {
             s[0] -= d[5];
             s[2] += d[6];
         }
@@ -295,7 +292,7 @@ impl Model<'_> {
 struct LevelFit<'a> {
     model: Model<'a>,
     state: LineState,
-    normal: Normal,
+    normal: Normal<POSE>,
     normalized_rms: f64,
     runner_up_chi2: Option<f64>,
     level: usize,
@@ -311,6 +308,42 @@ const MAX_SINGLE_GAP_PX: f64 = 3.0;
 /// and a calibration's error allow (measured: 0.2-2.0 on the paper's experiment): the search
 /// stops there. A glint explained as an LED leaves 7 or more.
 const CLEAN_RMS: f64 = 2.5;
+
+/// The midpoint triangulation of every left/right blob pair (`None` where the rays are
+/// parallel or a pixel does not undistort).
+struct PairTable {
+    right_count: usize,
+    table: Vec<Option<MidpointTriangulation>>,
+}
+
+impl PairTable {
+    fn new(rig: &StereoRig, blobs: [&[SpotObservation]; 2]) -> Self {
+        let right_count = blobs[1].len();
+        let table = blobs[0]
+            .iter()
+            .flat_map(|l| {
+                blobs[1].iter().map(move |r| {
+                    rig.triangulate_midpoint(
+                        &Point2::from(l.centroid_px),
+                        &Point2::from(r.centroid_px),
+                    )
+                    .ok()
+                })
+            })
+            .collect();
+        Self { right_count, table }
+    }
+
+    fn get(&self, left: usize, right: usize) -> Option<MidpointTriangulation> {
+        if right >= self.right_count {
+            return None;
+        }
+        self.table
+            .get(left * self.right_count + right)
+            .copied()
+            .flatten()
+    }
+}
 
 /// Fits the line constellation to the blobs of both cameras; see the [module docs](self).
 #[derive(Debug, Clone)]
@@ -342,14 +375,28 @@ fn project(
 
 /// Whitened residuals and Jacobian rows of a state: normal equations, chi^2 and the number of
 /// scalar residuals.
-struct Normal {
-    h: SMatrix<f64, 7, 7>,
-    g: SVector<f64, 7>,
+struct Normal<const N: usize> {
+    h: SMatrix<f64, N, N>,
+    g: SVector<f64, N>,
     chi2: f64,
     residuals: usize,
     /// LEDs predicted outside the blob that holds them.
     outside: usize,
 }
+
+impl<const N: usize> Normal<N> {
+    /// The fall in chi^2 a full Gauss-Newton step predicts, `g^T H^-1 g` (0 where `H` is
+    /// singular).
+    fn gauss_newton_gain(&self) -> f64 {
+        self.h
+            .cholesky()
+            .map_or(0.0, |c| self.g.dot(&c.solve(&self.g)).max(0.0))
+    }
+}
+
+/// A refinement whose predicted gain is below this part of its chi^2 has converged (the
+/// same test the realised gain of a step passes).
+const CONVERGED_GAIN: f64 = 1e-6;
 
 impl MergedLineFitter {
     /// A fitter for `rig` and `constellation` with a validated `config`.
@@ -403,6 +450,9 @@ impl MergedLineFitter {
         };
         let (left, right) = (sorted(left), sorted(right));
         let blobs: [&[SpotObservation]; 2] = [&left, &right];
+        // Every left/right blob pair triangulated once: the hypotheses' seeds pair the same
+        // few blobs over and over (36 hypotheses, 6 pairs for three blobs and two).
+        let pairs = PairTable::new(&self.rig, blobs);
         let (Some(hl), Some(hr)) = (
             self.hypotheses.get(left.len()),
             self.hypotheses.get(right.len()),
@@ -420,7 +470,7 @@ impl MergedLineFitter {
         let mut misfit: Option<f64> = None;
         let mut chosen: Option<LevelFit<'_>> = None;
         for level in 0..=cfg.max_omissions {
-            let Some(fit) = self.best_at_level(blobs, hl, hr, level, &mut refined) else {
+            let Some(fit) = self.best_at_level(blobs, &pairs, hl, hr, level, &mut refined) else {
                 continue;
             };
             if fit.normalized_rms > cfg.max_normalized_rms {
@@ -483,6 +533,7 @@ impl MergedLineFitter {
     fn best_at_level<'a>(
         &self,
         blobs: [&'a [SpotObservation]; 2],
+        pairs: &PairTable,
         hl: &[(Assignment, usize)],
         hr: &[(Assignment, usize)],
         level: usize,
@@ -513,11 +564,11 @@ impl MergedLineFitter {
                 (model.shares, model.signal_chi2) = self.shares(&model, None);
                 let (sl, sr) = (model.single_spot(0), model.single_spot(1));
                 model.spot = [sl.or(sr), sr.or(sl)];
-                let Some(seed) = self.seed(&model) else {
+                let Some(seed) = self.seed(&model, pairs) else {
                     continue;
                 };
                 (model.shares, model.signal_chi2) = self.shares(&model, Some(&seed));
-                let Some(n) = self.normal(&model, &seed, Freedom::Pose) else {
+                let Some(n) = self.normal::<POSE>(&model, &seed) else {
                     continue;
                 };
                 scored.push((n.chi2, model, seed));
@@ -528,18 +579,30 @@ impl MergedLineFitter {
         // pulled them together.
         scored.sort_by(|a, b| a.0.total_cmp(&b.0));
         scored.truncate(PRE_REFINED);
-        for entry in &mut scored {
-            if let Some((state, n)) = self.refine(&entry.1, entry.2, Freedom::Pose, 3) {
-                *entry = (n.chi2, entry.1.clone(), state);
-            } else {
-                entry.0 = f64::INFINITY;
+        let mut pre: Vec<(Model<'a>, LineState, Normal<POSE>)> = scored
+            .into_iter()
+            .filter_map(|(_, model, seed)| {
+                let (state, n) = self.refine::<POSE>(&model, seed, 3)?;
+                Some((model, state, n))
+            })
+            .collect();
+        pre.sort_by(|a, b| a.2.chi2.total_cmp(&b.2.chi2));
+        // The best's chi^2 only falls from here. Another hypothesis matters if refining it
+        // could bring it within the ambiguity margin of that (or below it): its quadratic
+        // model's minimum, with the predicted gain doubled for safety, says whether it can.
+        // One that cannot keeps its pre-refined fit, as it stands almost converged.
+        let best_pre = pre.first().map_or(f64::INFINITY, |f| f.2.chi2);
+        let mut fits: Vec<(Model<'a>, LineState, Normal<POSE>)> = Vec::new();
+        for (k, (mut model, start, n)) in pre.into_iter().take(cfg.refine_best).enumerate() {
+            let reach = n.chi2 - 2.0 * n.gauss_newton_gain();
+            if k > 0 && reach > best_pre + cfg.ambiguity_margin {
+                if n.outside == 0 {
+                    fits.push((model, start, n));
+                }
+                continue;
             }
-        }
-        scored.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut fits: Vec<(Model<'a>, LineState, Normal)> = Vec::new();
-        for (_, mut model, start) in scored.into_iter().take(cfg.refine_best) {
             (model.shares, model.signal_chi2) = self.shares(&model, Some(&start));
-            let Some((state, n)) = self.refine(&model, start, Freedom::Pose, 30) else {
+            let Some((state, n)) = self.refine::<POSE>(&model, start, 30) else {
                 continue;
             };
             *refined += 1;
@@ -573,15 +636,14 @@ impl MergedLineFitter {
         &self,
         model: &Model<'_>,
         state: LineState,
-        n: &Normal,
+        n: &Normal<POSE>,
         refined: usize,
         normalized_rms: f64,
         omissions: usize,
         cost: f64,
         runner_up_cost: Option<f64>,
     ) -> Result<MergedLineFix, ConstellationError> {
-        let h5 = n.h.fixed_view::<5, 5>(0, 0).into_owned();
-        let cov5 = h5.try_inverse().ok_or(ConstellationError::Degenerate {
+        let cov5 = n.h.try_inverse().ok_or(ConstellationError::Degenerate {
             why: "the blobs do not determine the line's pose",
         })?;
         let [t1, t2] = state.tangents();
@@ -594,7 +656,7 @@ impl MergedLineFitter {
         // The spacing is measured when the blobs hold enough for seven parameters with one
         // to spare; otherwise it is not (NaN), rather than the constellation's own values.
         let measured = if 2 * (model.explained(0) + model.explained(1)) >= 8 {
-            self.refine(model, state, Freedom::PoseAndSpacing, 10)
+            self.refine::<POSE_AND_SPACING>(model, state, 10)
                 .map(|(s, _)| s)
         } else {
             None
@@ -718,19 +780,14 @@ impl MergedLineFitter {
 
     /// A seed: each LED seen in both images triangulated from its blobs, the line through
     /// them (three points: the least-squares line; two: through both).
-    fn seed(&self, model: &Model<'_>) -> Option<LineState> {
+    fn seed(&self, model: &Model<'_>, pairs: &PairTable) -> Option<LineState> {
         let s = self.constellation.offsets_m();
         let mut points: [Option<Point3<f64>>; 3] = [None; 3];
         for (i, point) in points.iter_mut().enumerate() {
             let (Some(l), Some(r)) = (model.assignment[0][i], model.assignment[1][i]) else {
                 continue;
             };
-            let pl = model.blobs[0].get(usize::from(l))?.centroid_px;
-            let pr = model.blobs[1].get(usize::from(r))?.centroid_px;
-            let t = self
-                .rig
-                .triangulate_midpoint(&Point2::from(pl), &Point2::from(pr))
-                .ok()?;
+            let t = pairs.get(usize::from(l), usize::from(r))?;
             if !(t.range_a > 0.0 && t.point.z > 0.0) {
                 continue;
             }
@@ -779,7 +836,7 @@ impl MergedLineFitter {
 
     /// Normal equations of the whitened blob residuals at `state`: each explained blob's
     /// centroid and, for a blob of several LEDs, its spread (second moments beyond one spot's).
-    fn normal(&self, model: &Model<'_>, state: &LineState, freedom: Freedom) -> Option<Normal> {
+    fn normal<const N: usize>(&self, model: &Model<'_>, state: &LineState) -> Option<Normal<N>> {
         let cfg = &self.config;
         let leds = state.leds();
         let [t1, t2] = state.tangents();
@@ -796,17 +853,17 @@ impl MergedLineFitter {
         out.residuals += 2;
         for c in 0..2 {
             // Each LED's pixel and d pixel / d (P, two angles, lbm, lmf).
-            let mut proj: [Option<(Vector2<f64>, SMatrix<f64, 2, 7>)>; 3] = [None; 3];
+            let mut proj: [Option<(Vector2<f64>, SMatrix<f64, 2, N>)>; 3] = [None; 3];
             for i in 0..3 {
                 if model.assignment[c][i].is_none() {
                     continue;
                 }
                 let (u, du) = project(&self.rig, c, &leds[i])?;
-                let mut j = SMatrix::<f64, 2, 7>::zeros();
+                let mut j = SMatrix::<f64, 2, N>::zeros();
                 j.fixed_view_mut::<2, 3>(0, 0).copy_from(&du);
                 j.set_column(3, &(du * (t1 * state.s[i])));
                 j.set_column(4, &(du * (t2 * state.s[i])));
-                if freedom == Freedom::PoseAndSpacing {
+                if N == POSE_AND_SPACING {
                     if i == 0 {
                         j.set_column(5, &(du * (-state.o)));
                     } else if i == 2 {
@@ -817,7 +874,7 @@ impl MergedLineFitter {
             }
             for (o, blob) in model.blobs[c].iter().enumerate() {
                 let mut mean = Vector2::zeros();
-                let mut jm = SMatrix::<f64, 2, 7>::zeros();
+                let mut jm = SMatrix::<f64, 2, N>::zeros();
                 let mut members = 0;
                 for i in model.members(c, o) {
                     let (u, j) = proj[i]?;
@@ -833,7 +890,7 @@ impl MergedLineFitter {
                 // The spread about the mean and its Jacobian (the mean's own motion drops
                 // out: sum_i w_i d_i = 0).
                 let mut spread = [0.0; 3];
-                let mut js = SMatrix::<f64, 3, 7>::zeros();
+                let mut js = SMatrix::<f64, 3, N>::zeros();
                 for i in model.members(c, o) {
                     let (u, j) = proj[i]?;
                     let w = model.shares[c][i];
@@ -879,43 +936,35 @@ impl MergedLineFitter {
     }
 
     /// Levenberg-Marquardt from `state`.
-    fn refine(
+    fn refine<const N: usize>(
         &self,
         model: &Model<'_>,
         mut state: LineState,
-        freedom: Freedom,
         iterations: usize,
-    ) -> Option<(LineState, Normal)> {
-        let dim = if freedom == Freedom::Pose { 5 } else { 7 };
-        let mut n = self.normal(model, &state, freedom)?;
+    ) -> Option<(LineState, Normal<N>)> {
+        let mut n = self.normal::<N>(model, &state)?;
         let mut lambda = 1e-3;
         for _ in 0..iterations {
-            let mut h = n.h;
-            for k in 0..7 {
-                if k < dim {
-                    h[(k, k)] *= 1.0 + lambda;
-                    h[(k, k)] += 1e-12;
-                } else {
-                    h[(k, k)] = 1.0;
-                }
+            if n.gauss_newton_gain() < CONVERGED_GAIN * n.chi2 {
+                break;
             }
-            let mut g = n.g;
-            for k in dim..7 {
-                g[k] = 0.0;
+            let mut h = n.h;
+            for k in 0..N {
+                h[(k, k)] = h[(k, k)] * (1.0 + lambda) + 1e-12;
             }
             let Some(chol) = h.cholesky() else {
                 lambda *= 10.0;
                 continue;
             };
-            let d = chol.solve(&g);
-            let next = state.step(&d, freedom);
-            match self.normal(model, &next, freedom) {
+            let d = chol.solve(&n.g);
+            let next = state.step(&d);
+            match self.normal::<N>(model, &next) {
                 Some(m) if m.chi2 <= n.chi2 => {
                     let gain = n.chi2 - m.chi2;
                     state = next;
                     n = m;
                     lambda = (lambda * 0.3).max(1e-9);
-                    if gain < 1e-6 * n.chi2.max(1e-6) || d.norm() < 1e-9 {
+                    if gain < CONVERGED_GAIN * n.chi2.max(1e-6) || d.norm() < 1e-9 {
                         break;
                     }
                 }
@@ -1093,7 +1142,8 @@ mod tests {
         let r = blobs(&rig, 1, &leds, &[&[0], &[1], &[2]]);
         let fix = fitter.fit(&l, &r).unwrap();
         assert_eq!(fix.omissions, 1);
-        assert!((Vector3::from(fix.fix.position_in_left_m) - p).norm() < 1e-7);
+        let e = (Vector3::from(fix.fix.position_in_left_m) - p).norm();
+        assert!(e < 1e-7, "{e} m, {fix:?}");
     }
 
     #[test]
