@@ -222,15 +222,21 @@ pub(crate) fn points<const K: usize>(
         .collect())
 }
 
-/// A 3x3 matrix from a float array of shape (3, 3) (or anything of 9 elements in C order).
+/// A 3x3 matrix from a float array of shape (3, 3) (or a nested sequence of that shape).
 pub(crate) fn matrix3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<[f64; 9]> {
-    let rows = points::<3>(obj, what)?;
+    let bad = |shape: String| {
+        PyValueError::new_err(format!("{what} must be a 3x3 matrix, got shape {shape}"))
+    };
+    let rows = points::<3>(obj, what).map_err(|e| {
+        let shape = obj
+            .getattr("shape")
+            .and_then(|s| s.str().map(|s| s.to_string()))
+            .unwrap_or_else(|_| e.to_string());
+        bad(shape)
+    })?;
     match rows.as_slice() {
         [a, b, c] => Ok([a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]]),
-        _ => Err(PyValueError::new_err(format!(
-            "{what} must be a 3x3 matrix, got {} rows",
-            rows.len()
-        ))),
+        _ => Err(bad(format!("({}, 3)", rows.len()))),
     }
 }
 

@@ -18,9 +18,10 @@ use visnav_calib::{
 use visnav_detect::chessboard::{ChessboardConfig, ChessboardDetector, PatternSize};
 use visnav_image::Image;
 
-/// `cv2.findChessboardCorners(image, (cols, rows))`: `(found, corners)`, corners an (N, 1, 2)
-/// float32 array of the inner corners in OpenCV's order, refined to their saddle points, or
-/// `None` when the whole board is not seen. `cv2.drawChessboardCorners` takes them.
+/// `cv2.findChessboardCorners(image, (cols, rows))`: `(found, corners)`, corners an (N, 2)
+/// float32 array (OpenCV 5.1's shape) of the inner corners in OpenCV's order, refined to their
+/// saddle points, or `None` when the whole board is not seen. `cv2.drawChessboardCorners` and
+/// `cv2.calibrateCamera` take them.
 ///
 /// Example:
 ///     >>> found, corners = visnav.calib.find_chessboard_corners(grey, (9, 6))
@@ -30,7 +31,7 @@ fn find_chessboard_corners<'py>(
     py: Python<'py>,
     image: &Bound<'py, PyAny>,
     pattern_size: (u32, u32),
-) -> PyResult<(bool, Option<Bound<'py, numpy::PyArray3<f32>>>)> {
+) -> PyResult<(bool, Option<Bound<'py, numpy::PyArray2<f32>>>)> {
     let pattern = PatternSize {
         cols: pattern_size.0,
         rows: pattern_size.1,
@@ -51,7 +52,7 @@ fn find_chessboard_corners<'py>(
         Some(c) => {
             let flat: Vec<f32> = c.iter().flat_map(|p| [p.x as f32, p.y as f32]).collect();
             let n = c.len();
-            Ok((true, Some(PyArray1::from_vec(py, flat).reshape([n, 1, 2])?)))
+            Ok((true, Some(PyArray1::from_vec(py, flat).reshape([n, 2])?)))
         }
     }
 }

@@ -321,11 +321,16 @@ fn projection3(obj: &Bound<'_, PyAny>) -> PyResult<Matrix3<f64>> {
 #[pyo3(signature = (path, fallback_size = None))]
 fn read(py: Python<'_>, path: PathBuf, fallback_size: Option<(u32, u32)>) -> PyResult<Camera> {
     let model = py
-        .detach(|| match fallback_size {
-            None => visnav_io::read_camera(&path),
-            Some(size) => visnav_io::read_camera_with_fallback_size(&path, size),
+        .detach(|| {
+            let opencv = match fallback_size {
+                None => visnav_io::read_camera(&path),
+                Some(size) => visnav_io::read_camera_with_fallback_size(&path, size),
+            };
+            // As `visnav camera show`: OpenCV's formats first, then ROS camera_info; the
+            // OpenCV error is the more informative one when neither reads.
+            opencv.or_else(|e| visnav_io::read_ros_camera_info(&path).map(|i| i.camera).map_err(|_| e))
         })
-        .map_err(failure)?;
+        .map_err(|e| failure(anyhow::Error::from(e).context(format!("reading camera calibration {}", path.display()))))?;
     Ok(Camera { model })
 }
 

@@ -334,6 +334,14 @@ impl Localizer {
                 "the left and right images must have the same size",
             ));
         }
+        if let Some(size) = lock(&self.state).calibration.image_size
+            && size != lon.shape.size()
+        {
+            return Err(PyValueError::new_err(format!(
+                "the images are {}x{}, the calibration {}x{}",
+                lon.shape.width, lon.shape.height, size.0, size.1
+            )));
+        }
         let data = [lon.data()?, loff.data()?, ron.data()?, roff.data()?];
         let shapes = [lon.shape, loff.shape, ron.shape, roff.shape];
         let fix = py

@@ -125,22 +125,27 @@ fn target_spec(obj: &Bound<'_, PyAny>) -> PyResult<TargetSpec> {
         let id: u32 = get("id")?
             .ok_or_else(|| PyValueError::new_err("a target dict needs \"id\""))?
             .extract()?;
-        let xy: (f64, f64) = get("xy")?
+        let xy: [f64; 2] = get("xy")?
             .ok_or_else(|| PyValueError::new_err("a target dict needs \"xy\""))?
             .extract()?;
+        let xy = (xy[0], xy[1]);
         let bbox: Option<[f64; 4]> = match get("box")? {
             Some(b) if !b.is_none() => Some(b.extract()?),
             _ => None,
         };
         return Ok(TargetSpec { id, xy, bbox });
     }
-    if let Ok((id, xy)) = obj.extract::<(u32, (f64, f64))>() {
-        return Ok(TargetSpec { id, xy, bbox: None });
-    }
-    if let Ok((id, xy, b)) = obj.extract::<(u32, (f64, f64), [f64; 4])>() {
+    if let Ok((id, xy)) = obj.extract::<(u32, [f64; 2])>() {
         return Ok(TargetSpec {
             id,
-            xy,
+            xy: (xy[0], xy[1]),
+            bbox: None,
+        });
+    }
+    if let Ok((id, xy, b)) = obj.extract::<(u32, [f64; 2], [f64; 4])>() {
+        return Ok(TargetSpec {
+            id,
+            xy: (xy[0], xy[1]),
             bbox: Some(b),
         });
     }
