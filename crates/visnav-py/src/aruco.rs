@@ -134,13 +134,18 @@ fn dictionary_arg(obj: &Bound<'_, PyAny>) -> PyResult<RustDictionary> {
 }
 
 /// One detected marker with what OpenCV's tuple leaves out.
-#[pyclass(module = "visnav.aruco", frozen, get_all)]
+#[pyclass(module = "visnav.aruco", frozen)]
 pub(crate) struct Marker {
     /// The marker's id in its dictionary.
+    #[pyo3(get)]
     id: u32,
-    /// Bits corrected to match the dictionary's code.
+    /// Data bits that differed from the dictionary's code (corrected).
+    #[pyo3(get)]
     hamming: u32,
-    /// Decoding confidence in [0, 1]: the contrast margin of the weakest cell.
+    /// Decoding confidence in [0, 1]: how far the cell means sit from the black/white
+    /// threshold (1: every data cell at least half the contrast away), reduced by corrected
+    /// bits.
+    #[pyo3(get)]
     confidence: f64,
     corners_px: [[f64; 2]; 4],
 }
