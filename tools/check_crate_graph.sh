@@ -23,6 +23,8 @@ declare -A allowed=(
     [visnav-bus]="visnav-geom visnav-io"
     # The fuzz bodies (crates/visnav-fuzz) call the readers and detectors; nothing depends on it.
     [visnav-fuzz]="visnav-image visnav-io visnav-bus visnav-sim visnav-detect"
+    # The Python bindings (the `visnav` package) bind the library crates; nothing depends on them.
+    [visnav-py]="visnav-geom visnav-image visnav-io visnav-sim visnav-detect visnav-pose visnav-calib visnav-track visnav-missions"
     [visnav-missions]="visnav-geom visnav-image visnav-io visnav-sim visnav-detect visnav-pose visnav-calib visnav-track visnav-terrain visnav-control visnav-bus"
 )
 # Crates that are libraries under the command line: never argument parsing, terminal progress

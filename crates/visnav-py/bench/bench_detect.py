@@ -16,6 +16,10 @@ opencv-contrib-python-headless installed (see the package README). It times, per
 - **OpenCV**: `cv2.aruco.ArucoDetector.detectMarkers` in this process, one thread
   (`cv2.setNumThreads(1)`), no corner refinement.
 
+It also checks that detection releases the GIL: how fast a pure-Python loop runs while
+another thread detects markers, beside the same loop while another thread sleeps (GIL
+released) and while one runs a backtracking regular expression (GIL held).
+
 Each is the median of single calls over at least 0.4 s and 101 calls; the rounds interleave
 the methods, and the best round's median is kept (the machine is shared and noisy). The
 overhead is Python's median over the in-process Rust median, minus one.
@@ -89,32 +93,58 @@ def rust_in_process_ns(grey):
     return best
 
 
-def threads_speedup(grey, seconds=1.0):
-    """Detections per second with two Python threads (one detector each) over one thread:
-    about 2 when the GIL is released and two cores are free."""
-    def rate(n):
-        counts = [0] * n
-        stop = time.perf_counter() + seconds
+def binding_cost_ns():
+    """The fixed cost of one call through Python: `Detector.detect` on a blank 32x32 frame
+    (the detector finds nothing in microseconds) minus the Rust call on the same frame."""
+    tiny = np.full((32, 32), 255, np.uint8)
+    det = visnav.aruco.Detector(DICT)
+    costs = []
+    for _ in range(5):
+        py = median_ns(lambda: det.detect(tiny), budget_s=0.2, min_calls=1001)
+        times = sorted(native._time_rust_detect(tiny, DICT, 1001, 100))
+        costs.append((py, times[len(times) // 2]))
+    return min(costs)
 
-        def work(i):
-            det = visnav.aruco.Detector(DICT)
-            while time.perf_counter() < stop:
-                det.detect(grey)
-                counts[i] += 1
 
-        ts = [threading.Thread(target=work, args=(i,)) for i in range(n)]
-        for t in ts:
-            t.start()
-        for t in ts:
-            t.join()
-        return sum(counts) / seconds
+def gil_fractions(grey):
+    """How much of its solo speed a pure-Python loop keeps while another thread runs: ten
+    detections in a large frame (the 640x480 frame tiled 6x6), against two references on
+    the same machine at the same moment: `time.sleep` (releases the GIL, uses no CPU) and a
+    backtracking regular expression (holds the GIL throughout). Near the sleep's figure means
+    the detector releases the GIL; near 0 would mean it holds it."""
+    import re
+    big = np.tile(grey, (6, 6))
+    det = visnav.aruco.Detector(DICT)
+    det.detect(big)
 
-    return rate(2) / rate(1)
+    def spin(seconds):
+        n, stop = 0, time.perf_counter() + seconds
+        while time.perf_counter() < stop:
+            n += 1
+        return n
+
+    def kept(work):
+        solo = spin(0.5) / 0.5
+        worker = threading.Thread(target=work)
+        n, t0 = 0, time.perf_counter()
+        worker.start()
+        while worker.is_alive():
+            n += 1
+            time.perf_counter()
+        during = n / (time.perf_counter() - t0)
+        worker.join()
+        return during / solo
+
+    return {
+        "detect": kept(lambda: [det.detect(big) for _ in range(10)]),
+        "sleep": kept(lambda: time.sleep(0.5)),
+        "regex_holding_gil": kept(lambda: re.match(r"(a+)+$", "a" * 24 + "b")),
+    }
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--markdown", action="store_true", help="print BENCHMARKS.md's table")
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     args = ap.parse_args()
@@ -145,7 +175,8 @@ def main():
             row["overhead_vs_peer"] = best["python_detector_ns"] / best["rust_peer_ns"] - 1
             row["ratio_opencv"] = best["python_detector_ns"] / best["opencv_ns"]
             rows.append(row)
-        speedup = threads_speedup(visnav.image.load_gray(images(exe, tmp)[0]))
+        gil = gil_fractions(visnav.image.load_gray(images(exe, tmp)[0]))
+        tiny_py, tiny_rust = binding_cost_ns()
     machine = {
         "python": platform.python_version(),
         "numpy": np.__version__,
@@ -153,15 +184,22 @@ def main():
         "visnav": visnav.__version__,
         "cpus": os.cpu_count(),
         "load": os.getloadavg()[0],
-        "two_thread_speedup": speedup,
+        "python_speed_kept": gil,
+        "tiny_python_ns": tiny_py,
+        "tiny_rust_ns": tiny_rust,
     }
     if args.json:
         print(json.dumps({"machine": machine, "rows": rows}, indent=1))
         return
     ms = lambda ns: f"{ns / 1e6:.3f} ms"
     print(f"Python {machine['python']}, numpy {machine['numpy']}, OpenCV {machine['opencv']} "
-          f"(one thread); load average {machine['load']:.2f}; two Python threads run "
-          f"{speedup:.2f}x the detections of one (the GIL is released).\n")
+          f"(one thread); load average {machine['load']:.2f}.\n\nA pure-Python loop kept "
+          f"{100 * gil['detect']:.0f} % of its speed while another thread detected markers, "
+          f"{100 * gil['sleep']:.0f} % while another slept (GIL released) and "
+          f"{100 * gil['regex_holding_gil']:.1f} % while another ran a regular expression "
+          f"(GIL held).\n\nThe fixed cost of a call through Python (a blank 32x32 frame): "
+          f"{tiny_py / 1e3:.2f} us from Python against {tiny_rust / 1e3:.2f} us in Rust, "
+          f"{(tiny_py - tiny_rust) / 1e3:.2f} us a call.\n")
     if args.markdown:
         print("| image (640x480) | found | Python `Detector.detect` | Python `aruco.detect` | "
               "Rust in process | Rust `peer_fiducial` | overhead vs Rust | OpenCV "

@@ -328,9 +328,18 @@ fn read(py: Python<'_>, path: PathBuf, fallback_size: Option<(u32, u32)>) -> PyR
             };
             // As `visnav camera show`: OpenCV's formats first, then ROS camera_info; the
             // OpenCV error is the more informative one when neither reads.
-            opencv.or_else(|e| visnav_io::read_ros_camera_info(&path).map(|i| i.camera).map_err(|_| e))
+            opencv.or_else(|e| {
+                visnav_io::read_ros_camera_info(&path)
+                    .map(|i| i.camera)
+                    .map_err(|_| e)
+            })
         })
-        .map_err(|e| failure(anyhow::Error::from(e).context(format!("reading camera calibration {}", path.display()))))?;
+        .map_err(|e| {
+            failure(
+                anyhow::Error::from(e)
+                    .context(format!("reading camera calibration {}", path.display())),
+            )
+        })?;
     Ok(Camera { model })
 }
 
