@@ -1,13 +1,26 @@
 //! Python bindings of VisNav: the extension module `visnav._visnav` behind the `visnav`
 //! package (`python/visnav/`), built by maturin (`pyproject.toml`).
 //!
+//! # Example (Python)
+//! ```python
+//! import cv2, visnav
+//! frame = cv2.imread("markers.jpg")                          # borrowed, not copied
+//! corners, ids = visnav.aruco.detect(frame, "DICT_6X6_250")  # OpenCV 5.1's shapes
+//! cv2.aruco.drawDetectedMarkers(frame, corners, ids)
+//! pose = visnav.aruco.estimate_pose(corners[0], 0.07, visnav.camera.read("cam.yml"))
+//! ```
+//!
+//! Build: `maturin build --release -m crates/visnav-py/Cargo.toml` (see `README.md`); the
+//! tests are `tests/*.py` (pytest, on the installed wheel), the benchmark
+//! `bench/bench_detect.py`.
+//!
 //! # Layout
-//! One Rust module per Python module, each mirroring a crate: [`aruco`] (visnav-detect's
-//! fiducials and visnav-pose's IPPE), [`camera`] (visnav-geom's camera model, visnav-io's
-//! files), [`lander`] (LED detection and the lander's stereo line fix from visnav-missions),
-//! [`calib`] (visnav-calib), [`track`] (visnav-track) and [`sim`] (visnav-sim); [`image`] reads files as the CLI does. [`arrays`]
-//! turns NumPy arrays into images and points and back; [`errors`] maps Rust errors onto
-//! Python exceptions.
+//! One Rust module per Python module, each mirroring a crate: `aruco` (visnav-detect's
+//! fiducials and visnav-pose's IPPE), `camera` (visnav-geom's camera model, visnav-io's
+//! files), `lander` (LED detection and the lander's stereo line fix from visnav-missions),
+//! `calib` (visnav-calib), `track` (visnav-track) and `sim` (visnav-sim); `image` reads
+//! files as the CLI does. `arrays` turns NumPy arrays into images and points and back;
+//! `errors` maps Rust errors onto Python exceptions.
 //!
 //! # Rules every binding keeps
 //! - Images are borrowed from C-contiguous uint8 arrays without a copy; anything else is a
