@@ -115,6 +115,9 @@ impl Dictionary {
 }
 
 /// `Dictionary(name)`, spelled as OpenCV spells it.
+///
+/// Example:
+///     >>> d = visnav.aruco.get_predefined_dictionary("DICT_APRILTAG_36h11")
 #[pyfunction]
 fn get_predefined_dictionary(name: &str) -> PyResult<Dictionary> {
     Dictionary::new(name)
@@ -134,6 +137,10 @@ fn dictionary_arg(obj: &Bound<'_, PyAny>) -> PyResult<RustDictionary> {
 }
 
 /// One detected marker with what OpenCV's tuple leaves out.
+///
+/// Example:
+///     >>> for m in visnav.aruco.Detector().detect_markers(frame):
+///     ...     print(m.id, m.hamming, m.confidence, m.corners[0])
 #[pyclass(module = "visnav.aruco", frozen)]
 pub(crate) struct Marker {
     /// The marker's id in its dictionary.
@@ -386,6 +393,10 @@ fn detect<'py>(
 }
 
 /// One planar pose solution of a marker.
+///
+/// Example:
+///     >>> s = visnav.aruco.estimate_pose(corners[0], 0.07, camera).best
+///     >>> cv2.drawFrameAxes(frame, camera.camera_matrix, camera.dist_coeffs, s.rvec, s.tvec, 0.035)
 #[pyclass(module = "visnav.aruco", frozen)]
 #[derive(Clone)]
 pub(crate) struct PlanarSolution {
@@ -442,6 +453,10 @@ impl PlanarSolution {
 }
 
 /// Both planar (IPPE) solutions of a square marker, the recommended one first.
+///
+/// Example:
+///     >>> pose = visnav.aruco.estimate_pose(corners[0], 0.07, camera)
+///     >>> if not pose.ambiguous: distance_m = numpy.linalg.norm(pose.best.t_m)
 #[pyclass(module = "visnav.aruco", frozen)]
 pub(crate) struct MarkerPose {
     /// The solution with the lower reprojection error: the one to use.

@@ -61,6 +61,11 @@ fn find_chessboard_corners<'py>(
 type PoseArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 
 /// A camera calibration's result.
+///
+/// Example:
+///     >>> cal = visnav.calib.calibrate_images(paths, "chessboard:9x6:0.025")
+///     >>> cal.rms_px, cal.std_dev["fx"], cal.per_view_rms_px
+///     >>> visnav.camera.write("cam.yml", cal.camera)
 #[pyclass(module = "visnav.calib", frozen)]
 pub(crate) struct Calibration {
     inner: MonoCalibration,

@@ -479,6 +479,10 @@ impl StereoCalibration {
 
 /// Reads a stereo calibration (YAML or XML): `K1 D1 K2 D2 R T` (or `M1 M2`), with
 /// `R1 R2 P1 P2 Q` when rectified.
+///
+/// Example:
+///     >>> stereo = visnav.camera.read_stereo("stereo.yml")
+///     >>> stereo.baseline_m
 #[pyfunction]
 fn read_stereo(py: Python<'_>, path: PathBuf) -> PyResult<StereoCalibration> {
     let inner = py
@@ -488,6 +492,9 @@ fn read_stereo(py: Python<'_>, path: PathBuf) -> PyResult<StereoCalibration> {
 }
 
 /// Writes a stereo calibration (`K1 D1 K2 D2 R T`); format as `write`.
+///
+/// Example:
+///     >>> visnav.camera.write_stereo("stereo.yml", visnav.camera.StereoCalibration(left, right, R, T))
 #[pyfunction]
 #[pyo3(signature = (path, stereo, format = None))]
 fn write_stereo(

@@ -22,6 +22,10 @@ fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
 }
 
 /// One detected LED.
+///
+/// Example:
+///     >>> b = visnav.lander.detect_leds(on, off)[0]
+///     >>> b.centroid_px, b.pixel_count, b.peak
 #[pyclass(module = "visnav.lander", frozen, get_all)]
 pub(crate) struct LedBlob {
     /// Intensity-weighted centroid `(x, y)`, pixels (OpenCV's convention).
@@ -157,6 +161,10 @@ fn detect_leds(
 }
 
 /// The rover's LED line in the left camera frame.
+///
+/// Example:
+///     >>> fix = visnav.lander.Localizer("stereo.yml").fix(left_on, left_off, right_on, right_off)
+///     >>> fix.position_m, fix.heading, numpy.sqrt(numpy.diag(fix.covariance))
 #[pyclass(module = "visnav.lander", frozen)]
 pub(crate) struct LineFix {
     inner: RustFix,

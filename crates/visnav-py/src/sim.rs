@@ -80,6 +80,10 @@ fn cameras(scenario: &Scenario) -> anyhow::Result<Vec<(&'static str, CameraModel
 }
 
 /// One camera's image of a frame and its truth.
+///
+/// Example:
+///     >>> view = next(iter(visnav.sim.Simulation("follow"))).views["camera"]
+///     >>> view.image.shape, view.truth["quads"][0]["keypoints_px"]
 #[pyclass(module = "visnav.sim", frozen)]
 pub(crate) struct View {
     /// The camera's name ("left", "right", "camera").
@@ -98,6 +102,10 @@ pub(crate) struct View {
 }
 
 /// A simulated frame: one view per camera and the vehicles' true states.
+///
+/// Example:
+///     >>> frame = visnav.sim.Simulation("lander", frames=2).step()
+///     >>> frame.index, frame.time_s, frame.vehicles["leds_on"], list(frame.views)
 #[pyclass(module = "visnav.sim", frozen)]
 pub(crate) struct Frame {
     /// Frame index.

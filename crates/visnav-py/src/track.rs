@@ -54,6 +54,10 @@ fn match_template<'py>(
 }
 
 /// One target's result in one frame.
+///
+/// Example:
+///     >>> for s in tracker.track(frame):
+///     ...     print(s.id, s.status, s.position, s.score)
 #[pyclass(module = "visnav.track", frozen, get_all)]
 pub(crate) struct TargetState {
     /// The caller's identifier.
