@@ -244,10 +244,10 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
     // placements (issue 11's goal is 2x; 3.61 before the shares of a merged blob followed
     // the inverse square of each LED's range and the detector's deblending modelled a merged
     // neighbour as the elongated spot it is; the worst, 3.5 m with the line aimed at a camera,
-    // is a lone spot 4 px from a merged pair whose tails still pull it by 0.09 px, 2.43 with
-    // the learned centroid noise); position NEES mean 2.30 against the pair fit's 2.09
-    // (3 is honest for three degrees of freedom; 0.41 and 0.40 with the fixed 0.05 px the
-    // localizer assumed before it learned the noise from the epipolar gaps).
+    // is a lone spot 4 px from a merged pair whose tails still pull it by 0.09 px, 2.39 with
+    // each blob's learned centroid noise); position NEES mean 2.23 against the pair fit's
+    // 2.32 (3 is honest for three degrees of freedom; 0.41 and 0.40 with the fixed 0.05 px
+    // the localizer assumed before it learned the noise from the epipolar residuals).
     let dof = 3.0 * nees.len() as f64;
     let half_width = 1.96 * (2.0 * dof).sqrt() / nees.len() as f64;
     eprintln!(
@@ -258,9 +258,9 @@ fn every_single_set_with_merged_leds_gives_a_fix() {
     );
     assert_eq!(failed, 0);
     assert_eq!(wrong, 0);
-    assert!(worst_ratio < 2.5, "{worst_ratio}");
-    assert!((2.0..2.6).contains(&mean_nees), "{mean_nees}");
-    assert!(mean_nees / unmerged_mean_nees < 1.25);
+    assert!(worst_ratio < 2.45, "{worst_ratio}");
+    assert!((2.0..2.5).contains(&mean_nees), "{mean_nees}");
+    assert!(mean_nees / unmerged_mean_nees < 1.1);
 }
 
 #[test]

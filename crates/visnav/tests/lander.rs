@@ -19,9 +19,9 @@ use visnav_pose::constellation::LineConstellation;
 fn paper_experiment_meets_the_goals() {
     // 5 cycles per placement (the demo and BENCHMARKS.md run the paper's 10) keep the test
     // short. Bounds just above the figures measured at 5 cycles (precision 2.72 mm at 7.5 m,
-    // segment inaccuracy 2.80 mm of the pair fixes and 4.97 mm of the merged-LED fits (4.32
-    // before the localizer learned its centroid noise; issue 11 asks for no worse than the
-    // 5.34 mm the one-hot frames gave), worst
+    // segment inaccuracy 2.80 mm of the pair fixes and 3.13 mm of the merged-LED fits (4.32
+    // before the localizer learned each blob's centroid noise; issue 11 asks for no worse
+    // than the 5.34 mm the one-hot frames gave), worst
     // mean fix 48.4 mm off the truth with the calibration error; the paper's goals are 5, 10
     // and 80 mm).
     let config = ExperimentConfig {
@@ -41,7 +41,7 @@ fn paper_experiment_meets_the_goals() {
         e.segment_inaccuracy_mm
     );
     assert!(
-        e.merged_segment_inaccuracy_mm < 5.1,
+        e.merged_segment_inaccuracy_mm < 3.4,
         "merged-fit segment inaccuracy {} mm",
         e.merged_segment_inaccuracy_mm
     );

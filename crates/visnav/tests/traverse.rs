@@ -29,11 +29,10 @@ fn traverse_reaches_the_site_recordings_are_deterministic_and_replay_identically
     .unwrap();
     // The figures that matter: it got there, never touched a rock, stayed on the path, and the
     // lander's fixes were as good as its calibration allows (lander evaluate: up to 48 mm).
-    // Bounds just above the measured figures (arrived 0.014 m from the site, clearance
-    // 0.402 m, cross-track 0.070 m, 81 fixes in the 40 s at 28.7 mm RMS, most of them
-    // merged-LED fits while the rover drives toward the lander; 25.9 mm before the localizer
-    // learned its centroid noise, which weighs the merged fits' centroids against their
-    // moments differently: the calibration's error, not noise, sets this figure).
+    // Bounds just above the measured figures (arrived 0.015 m from the site, clearance
+    // 0.404 m, cross-track 0.070 m, 81 fixes in the 40 s at 26.2 mm RMS, most of them
+    // merged-LED fits while the rover drives toward the lander; the calibration's error, not
+    // noise, sets that figure).
     assert!(r.arrived, "{r:?}");
     assert!(
         r.final_distance_to_goal_m < 0.02,
@@ -55,7 +54,7 @@ fn traverse_reaches_the_site_recordings_are_deterministic_and_replay_identically
         r.max_cross_track_m
     );
     assert!(r.fixes >= 78, "{} fixes", r.fixes);
-    assert!(r.fix_error_rms_mm < 29.5, "{} mm", r.fix_error_rms_mm);
+    assert!(r.fix_error_rms_mm < 27.0, "{} mm", r.fix_error_rms_mm);
     assert_eq!(r.safe_mode_entries, 0);
     assert!(plan.plan.waypoints.len() >= 3);
 

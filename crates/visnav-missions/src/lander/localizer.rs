@@ -8,15 +8,20 @@
 //! across that line, variance `2 sigma^2` for an isotropic `sigma` per axis, about a mean
 //! that is the calibration's own epipolar error (a rotation error of 0.01 deg moves every
 //! residual by 0.12 px alike; that is a bias of the head, not noise of the centroids). The
-//! running variance of those residuals about their running mean, forgetting old ones slowly
-//! and starting from a conservative prior, is the `sigma` every later fix's covariance uses
-//! ([`LanderLocalizer::centroid_sigma_px`]).
+//! noise depends on the spot: a shot-noise-limited centroid has variance `k m / S` per axis
+//! (`m` the spot's second moment, `S` its signal; the camera's gain and the detector's
+//! weighting make `k`), so a near spot, wide and bright, and a far one, small and bright
+//! under the board's brightness loop, differ. The residual of an LED seen as blobs `l` and
+//! `r` has variance `k (m_l / S_l + m_r / S_r)`; `k` is the running scatter of the residuals
+//! about their running mean over the running sum of those terms, forgetting old ones slowly
+//! and starting from a conservative prior, and every later fix's covariance uses each blob's
+//! own `sqrt(k m / S)` ([`LanderLocalizer::centroid_sigma_px`] gives the typical blob's).
 //! On the simulator's lander sweep the detector's centroids are off by 0.016 px RMS per axis;
 //! the fixed 0.05 px assumed before made every covariance ten times too large (position
 //! NEES 0.32 where 3 is honest).
 
 use anyhow::{Context, Result, anyhow, bail};
-use nalgebra::Point2;
+use nalgebra::{Matrix3, Point2, Point3};
 use serde::Serialize;
 use visnav_control::brightness::SpotMeasurement;
 use visnav_detect::led::Detections;
@@ -25,7 +30,7 @@ use visnav_geom::StereoRig;
 use visnav_image::ImageView;
 use visnav_pose::constellation::{
     LineConstellation, LineFitConfig, LineFix, MergedFitConfig, MergedLineFitter, SpotObservation,
-    StereoConfig, StereoLineLocalizer,
+    StereoConfig, StereoLineLocalizer, StereoPoint, line::solve_line,
 };
 
 /// How a fix was obtained.
@@ -71,6 +76,10 @@ pub struct LanderLocalizer {
     merged: MergedLineFitter,
     left_px: Vec<Point2<f64>>,
     right_px: Vec<Point2<f64>>,
+    /// Each centroid's [`spot_spread`], in the order of `left_px` / `right_px`.
+    left_spread: Vec<f64>,
+    right_spread: Vec<f64>,
+    line: LineConstellation,
     noise: CentroidNoise,
 }
 
@@ -96,6 +105,8 @@ struct CentroidNoise {
     mean: f64,
     /// Forgetting sum of squared deviations from the mean, px^2.
     scatter: f64,
+    /// Forgetting sum of the residuals' `m_l / S_l + m_r / S_r`, px^2 per grey level.
+    spread: f64,
 }
 
 impl CentroidNoise {
@@ -104,28 +115,61 @@ impl CentroidNoise {
             count: 0.0,
             mean: 0.0,
             scatter: 0.0,
+            spread: 0.0,
         }
     }
 
-    fn sigma_px(&self) -> f64 {
-        // A residual holds two centroids' noise; the mean took one degree of freedom.
+    /// `k`, px^2 of centroid variance per px^2 of spot moment per grey level of signal;
+    /// `None` before the first residual.
+    fn k(&self) -> Option<f64> {
+        if !(self.count > 0.0 && self.spread > 0.0) {
+            return None;
+        }
+        let mean_spread = self.spread / self.count;
+        // The mean took one degree of freedom; the prior is PRIOR_GAPS residuals of two
+        // centroids with the prior noise each, on spots like the ones seen.
         let dof = (self.count - 1.0).max(0.0);
-        let prior = PRIOR_GAPS * PRIOR_SIGMA_PX * PRIOR_SIGMA_PX;
-        ((prior + 0.5 * self.scatter) / (PRIOR_GAPS + dof)).sqrt()
+        let prior = PRIOR_GAPS * 2.0 * PRIOR_SIGMA_PX * PRIOR_SIGMA_PX;
+        Some((prior + self.scatter) / (mean_spread * (PRIOR_GAPS + dof)))
     }
 
-    /// West's weighted update of the mean and the scatter, older residuals weighted down.
-    fn add(&mut self, residual_px: f64) {
-        if !residual_px.is_finite() {
+    /// The centroid noise per axis of a blob with `m / S` = `spread`, pixels.
+    fn blob_sigma_px(&self, spread: f64) -> f64 {
+        match self.k() {
+            Some(k) if spread.is_finite() && spread > 0.0 => (k * spread).sqrt(),
+            _ => PRIOR_SIGMA_PX,
+        }
+    }
+
+    /// The noise of the typical blob seen so far, pixels.
+    fn sigma_px(&self) -> f64 {
+        if self.count > 0.0 {
+            self.blob_sigma_px(0.5 * self.spread / self.count)
+        } else {
+            PRIOR_SIGMA_PX
+        }
+    }
+
+    /// West's weighted update of the mean and the scatter, older residuals weighted down;
+    /// `spread` is the residual's `m_l / S_l + m_r / S_r`.
+    fn add(&mut self, residual_px: f64, spread: f64) {
+        if !(residual_px.is_finite() && spread.is_finite() && spread > 0.0) {
             return;
         }
         self.count *= FORGET;
         self.scatter *= FORGET;
+        self.spread *= FORGET;
         self.count += 1.0;
+        self.spread += spread;
         let d = residual_px - self.mean;
         self.mean += d / self.count;
         self.scatter += d * (residual_px - self.mean);
     }
+}
+
+/// A blob's `m / S`: the mean of its second moments over its signal, px^2 per grey level.
+fn spot_spread(moments_px2: [f64; 3], signal: f64) -> f64 {
+    0.5 * (moments_px2[0] + moments_px2[1]) / signal.max(1.0)
 }
 
 impl LanderLocalizer {
@@ -145,6 +189,9 @@ impl LanderLocalizer {
                 .context("merged-LED line fitter")?,
             left_px: Vec::with_capacity(8),
             right_px: Vec::with_capacity(8),
+            left_spread: Vec::with_capacity(8),
+            right_spread: Vec::with_capacity(8),
+            line,
             noise: CentroidNoise::new(),
         })
     }
@@ -155,21 +202,55 @@ impl LanderLocalizer {
         self.noise.sigma_px()
     }
 
-    /// A fix from the pair fit with its covariance at the learned noise, the noise then
-    /// learning from the epipolar residuals of the fix's own LEDs (after, so a fix's
-    /// covariance does not depend on its own residuals).
+    /// A fix from the pair fit with its covariance from each blob's learned noise, the
+    /// noise then learning from the epipolar residuals of the fix's own LEDs (after, so a
+    /// fix's covariance does not depend on its own residuals).
     fn learned(&mut self, mut fix: LineFix) -> LineFix {
-        let scale = (self.noise.sigma_px() / CONFIGURED_SIGMA_PX).powi(2);
-        for row in &mut fix.covariance {
-            for v in row {
-                *v *= scale;
-            }
-        }
         let points = &self.localizer.last_matches().points;
-        for k in fix.candidates {
-            if let Some(p) = points.get(k) {
-                self.noise.add(p.epipolar_residual_px);
-            }
+        let spreads = |p: &StereoPoint| {
+            (
+                self.left_spread
+                    .get(p.left_index)
+                    .copied()
+                    .unwrap_or(f64::NAN),
+                self.right_spread
+                    .get(p.right_index)
+                    .copied()
+                    .unwrap_or(f64::NAN),
+            )
+        };
+        // Each LED's point covariance was propagated with the configured noise in both
+        // images: scaled to its two blobs' (depth, the dominant term, follows their sum),
+        // then the line's covariance again from them.
+        let mut covs = [Matrix3::zeros(); 3];
+        let mut leds = [Point3::origin(); 3];
+        let mut all = true;
+        for (i, &k) in fix.candidates.iter().enumerate() {
+            let Some(p) = points.get(k) else {
+                all = false;
+                break;
+            };
+            let (l, r) = spreads(p);
+            let (sl, sr) = (self.noise.blob_sigma_px(l), self.noise.blob_sigma_px(r));
+            let scale = (sl * sl + sr * sr) / (2.0 * CONFIGURED_SIGMA_PX * CONFIGURED_SIGMA_PX);
+            covs[i] = p.covariance() * scale;
+            leds[i] = Point3::from(fix.leds_in_left_m[i]);
+        }
+        if all && let Ok(sol) = solve_line(&self.line, &leds, &covs) {
+            fix.covariance =
+                std::array::from_fn(|i| std::array::from_fn(|j| sol.covariance[(i, j)]));
+        }
+        let updates: Vec<(f64, f64)> = fix
+            .candidates
+            .iter()
+            .filter_map(|&k| points.get(k))
+            .map(|p| {
+                let (l, r) = spreads(p);
+                (p.epipolar_residual_px, l + r)
+            })
+            .collect();
+        for (residual, spread) in updates {
+            self.noise.add(residual, spread);
         }
         fix
     }
@@ -192,10 +273,9 @@ impl LanderLocalizer {
 
     /// The blobs of the last set as the merged-LED fit sees them: `[left, right]`.
     pub fn last_observations(&self) -> [Vec<SpotObservation>; 2] {
-        let sigma = self.noise.sigma_px();
         [
-            observations(self.left.last(), sigma),
-            observations(self.right.last(), sigma),
+            observations(self.left.last(), &self.noise),
+            observations(self.right.last(), &self.noise),
         ]
     }
 
@@ -238,6 +318,8 @@ impl LanderLocalizer {
         let left_split = l.blobs.iter().any(|b| b.split_from.is_some());
         self.left_px.clear();
         self.left_px.extend(l.blobs.iter().map(blob_px));
+        self.left_spread.clear();
+        self.left_spread.extend(l.blobs.iter().map(blob_spread));
         let r = self
             .right
             .detect_differential(right_on, right_off)
@@ -245,6 +327,8 @@ impl LanderLocalizer {
         let right_split = r.blobs.iter().any(|b| b.split_from.is_some());
         self.right_px.clear();
         self.right_px.extend(r.blobs.iter().map(blob_px));
+        self.right_spread.clear();
+        self.right_spread.extend(r.blobs.iter().map(blob_spread));
         let resolved = self.left_px.len() >= 3 && self.right_px.len() >= 3;
         let pair_error = if resolved && !left_split && !right_split {
             match self.localizer.fix(&self.left_px, &self.right_px) {
@@ -269,9 +353,8 @@ impl LanderLocalizer {
                 ),
             };
         }
-        let sigma = self.noise.sigma_px();
-        let left = observations(self.left.last(), sigma);
-        let right = observations(self.right.last(), sigma);
+        let left = observations(self.left.last(), &self.noise);
+        let right = observations(self.right.last(), &self.noise);
         match self.merged.fit(&left, &right) {
             Ok(m) => Ok(SetFix {
                 fix: m.fix,
@@ -301,18 +384,27 @@ impl LanderLocalizer {
     ) -> Result<LineFix> {
         self.left_px.clear();
         self.right_px.clear();
+        self.left_spread.clear();
+        self.right_spread.clear();
         for k in 0..3 {
             // Each frame shows one LED; glints cancel in the difference. If noise or a glint
             // leaves more than one blob, the strongest is the LED.
             let strongest = |d: &visnav_detect::led::Detections| {
-                d.blobs.iter().max_by_key(|b| b.sum).map(blob_px)
+                d.blobs
+                    .iter()
+                    .max_by_key(|b| b.sum)
+                    .map(|b| (blob_px(b), blob_spread(b)))
             };
             let l = self.left.detect_differential(&left_on[k], left_off)?;
-            let lp = strongest(l).ok_or_else(|| anyhow!("LED {k} not found in the left image"))?;
+            let (lp, ls) =
+                strongest(l).ok_or_else(|| anyhow!("LED {k} not found in the left image"))?;
             let r = self.right.detect_differential(&right_on[k], right_off)?;
-            let rp = strongest(r).ok_or_else(|| anyhow!("LED {k} not found in the right image"))?;
+            let (rp, rs) =
+                strongest(r).ok_or_else(|| anyhow!("LED {k} not found in the right image"))?;
             self.left_px.push(lp);
             self.right_px.push(rp);
+            self.left_spread.push(ls);
+            self.right_spread.push(rs);
         }
         let fix = self.localizer.fix(&self.left_px, &self.right_px)?;
         Ok(self.learned(fix))
@@ -320,9 +412,9 @@ impl LanderLocalizer {
 }
 
 /// The blobs of one image as observations for the merged-LED fit: every blob that was not
-/// split from a merged region, and every merged region (split or not) as one blob, with
-/// centroid noise `sigma_px` per axis (more for a crowded one).
-fn observations(d: &Detections, sigma_px: f64) -> Vec<SpotObservation> {
+/// split from a merged region, and every merged region (split or not) as one blob, each
+/// with its learned centroid noise (more for a crowded one).
+fn observations(d: &Detections, noise: &CentroidNoise) -> Vec<SpotObservation> {
     let radius = |b: &visnav_detect::led::BoundingBox| {
         0.5 * f64::from(b.width).hypot(f64::from(b.height)) + 1.0
     };
@@ -356,6 +448,7 @@ fn observations(d: &Detections, sigma_px: f64) -> Vec<SpotObservation> {
             .filter(|&(j, _)| j != i)
             .map(|(_, c)| (c[0] - o.centroid_px[0]).hypot(c[1] - o.centroid_px[1]))
             .fold(f64::INFINITY, f64::min);
+        let sigma_px = noise.blob_sigma_px(spot_spread(o.moments_px2, o.signal));
         o.sigma_px = if nearest < NEAR_PX {
             CROWDED_NOISE * sigma_px
         } else {
@@ -371,6 +464,11 @@ const NEAR_PX: f64 = 9.0;
 
 /// A crowded blob's centroid noise over a lone one's.
 const CROWDED_NOISE: f64 = 1.6;
+
+/// A detected LED's [`spot_spread`].
+fn blob_spread(b: &visnav_detect::led::LedBlob) -> f64 {
+    spot_spread(b.moments_px2, b.sum as f64)
+}
 
 /// A detected LED's centroid as a point.
 fn blob_px(b: &visnav_detect::led::LedBlob) -> Point2<f64> {
@@ -394,4 +492,48 @@ pub fn rig_from_calibration(
         .ok_or_else(|| anyhow!("no image size in the calibration or the images"))?;
     StereoRig::from_r_t(left, right, &calibration.r, &calibration.t)
         .context("building the stereo rig")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Normal deviates from a fixed xorshift (Box-Muller).
+    fn normals(n: usize) -> Vec<f64> {
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            ((s >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+        };
+        (0..n)
+            .map(|_| (-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos())
+            .collect()
+    }
+
+    #[test]
+    fn the_noise_model_learns_k_and_ignores_the_calibrations_offset() {
+        // Spots of two kinds (m / S of 1e-3 and 4e-3 px^2 per grey level), k = 0.2: centroid
+        // noise 0.014 and 0.028 px per axis; every residual offset by 0.12 px (a rotation
+        // error of the head).
+        let k: f64 = 0.2;
+        let mut noise = CentroidNoise::new();
+        assert_eq!(noise.blob_sigma_px(1e-3), PRIOR_SIGMA_PX);
+        for (i, z) in normals(2000).into_iter().enumerate() {
+            let spread: f64 = if i % 2 == 0 { 1e-3 } else { 4e-3 };
+            noise.add(0.12 + z * (k * 2.0 * spread).sqrt(), 2.0 * spread);
+        }
+        let small = noise.blob_sigma_px(1e-3);
+        let large = noise.blob_sigma_px(4e-3);
+        eprintln!("learned {small:.4} and {large:.4} px");
+        // Measured: 0.0147 and 0.0294 px against the true 0.0141 and 0.0283 (a memory of
+        // about 200 residuals: a few percent).
+        assert!((small / (k * 1e-3f64).sqrt() - 1.0).abs() < 0.06, "{small}");
+        assert!((large / small - 2.0).abs() < 1e-9);
+        // Garbage does not move it.
+        noise.add(f64::NAN, 1e-3);
+        noise.add(0.1, -1.0);
+        assert_eq!(noise.blob_sigma_px(1e-3), small);
+    }
 }
