@@ -53,10 +53,12 @@ fn dock_fix_matches_the_simulators_truth_and_reports_bad_images() {
     args.extend(images.iter().map(String::as_str));
     args.push(&missing);
     let out = visnav(&args);
+    // The missing image fails the run (exit 1, as every batch command) after every line.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        stderr.contains("1 of 4 images failed") && stderr.contains("missing.png"),
+        "{stderr}"
     );
     let lines: Vec<serde_json::Value> = String::from_utf8(out.stdout)
         .unwrap()

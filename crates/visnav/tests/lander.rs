@@ -250,10 +250,12 @@ fn localize_stereo_cli_on_rendered_sets() {
         ])
         .output()
         .unwrap();
+    // The missing set fails the run (exit 1, as every batch command) after every line is out.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        stderr.contains("1 of 4 sets failed") && stderr.contains("missing.png"),
+        "{stderr}"
     );
     let lines: Vec<serde_json::Value> = String::from_utf8_lossy(&out.stdout)
         .lines()

@@ -102,13 +102,28 @@ fn run_fix(args: &FixArgs) -> Result<()> {
         detector.min_threshold = t;
     }
     let mut sensor: Option<DockSensor> = None;
+    let (mut failed, mut first_failure) = (0usize, None);
     for path in &args.images {
         let file = path.display().to_string();
+        // A bad image is reported in its line and the next one goes on; the run then exits
+        // with EXIT_FAILURE, as every batch command does.
         let line = match fix_one(path, &args.camera, &target, detector, &mut sensor) {
             Ok(v) => v,
-            Err(e) => json!({"file": file, "error": super::error_text(&e)}),
+            Err(e) => {
+                failed += 1;
+                let text = super::error_text(&e);
+                first_failure.get_or_insert_with(|| text.clone());
+                json!({"file": file, "error": text})
+            }
         };
         println!("{}", serde_json::to_string(&line)?);
+    }
+    if let Some(first) = first_failure {
+        bail!(
+            "{failed} of {} images failed (each has an \"error\" line on stdout); the first: \
+             {first}",
+            args.images.len()
+        );
     }
     Ok(())
 }

@@ -449,6 +449,7 @@ fn run_frames(args: &Args) -> Result<()> {
     let mut follower = frames_follower(args)?;
     let mut source = open_source(args)?;
     let mut index = 0usize;
+    let (mut failed, mut first_failure) = (0usize, None);
     while let Some(frame) = source.next_frame()? {
         // No vehicle: no gyro, no encoders, no ranger; the commands are what it would send.
         let telemetry = Telemetry {
@@ -456,12 +457,25 @@ fn run_frames(args: &Args) -> Result<()> {
             alive: true,
             ..Telemetry::default()
         };
+        // A frame that fails is reported in its line and the next one goes on; the run then
+        // exits with EXIT_FAILURE, as every batch command does.
         let line = match follower.on_frame(&frame.image.view(), frame.time_ns, &telemetry) {
             Ok(out) => frame_line(index, frame.time_ns, &out),
-            Err(e) => json!({"frame": index, "error": super::error_text(&e)}),
+            Err(e) => {
+                failed += 1;
+                let text = super::error_text(&e);
+                first_failure.get_or_insert_with(|| text.clone());
+                json!({"frame": index, "error": text})
+            }
         };
         println!("{line}");
         index += 1;
+    }
+    if let Some(first) = first_failure {
+        bail!(
+            "{failed} of {index} frames failed (each has an \"error\" line on stdout); the \
+             first: {first}"
+        );
     }
     Ok(())
 }

@@ -128,8 +128,11 @@ pub fn run(command: Command) -> Result<()> {
         SetsManifest::read(&sets).with_context(|| format!("reading {}", sets.display()))?;
     let line = constellation(flag.as_deref(), manifest.constellation.as_ref())?;
     let mut localizer = localizer_for_sets(&calib, &manifest, line)?;
+    let total = manifest.frames.len();
+    let (mut failed, mut first_failure) = (0usize, None);
     for set in OnOffSetFiles::new(manifest) {
-        // A set that cannot be solved is reported and the next one goes on.
+        // A set that cannot be solved is reported in its line and the next one goes on; the
+        // run then exits with EXIT_FAILURE, as every batch command does.
         let line = set
             .map_err(anyhow::Error::from)
             .and_then(|s| {
@@ -141,10 +144,21 @@ pub fn run(command: Command) -> Result<()> {
                 )
             })
             .map_or_else(
-                |e| json!({ "error": super::error_text(&e) }),
+                |e| {
+                    failed += 1;
+                    let text = super::error_text(&e);
+                    first_failure.get_or_insert_with(|| text.clone());
+                    json!({ "error": text })
+                },
                 |fix| fix_json(&fix),
             );
         println!("{line}");
+    }
+    if let Some(first) = first_failure {
+        bail!(
+            "{failed} of {total} sets failed (each has an \"error\" line on stdout); the first: \
+             {first}"
+        );
     }
     Ok(())
 }
