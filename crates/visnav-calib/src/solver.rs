@@ -245,10 +245,7 @@ fn schur_step(
 /// diagonal (Jacobi): a focal length of 500 px and a rational term of 1e-3 differ by ten orders
 /// of magnitude in `s`, which Cholesky alone resolves poorly. LU where Cholesky fails.
 fn solve_scaled(s: &DMatrix<f64>, rhs: &DVector<f64>) -> Option<DVector<f64>> {
-    let d: DVector<f64> = s
-        .diagonal()
-        .map(|v| if v > 0.0 { 1.0 / v.sqrt() } else { 1.0 });
-    let scaled = DMatrix::from_fn(s.nrows(), s.ncols(), |i, j| s[(i, j)] * d[i] * d[j]);
+    let (d, scaled) = jacobi_scaled(s);
     let b = rhs.component_mul(&d);
     let x = match scaled.clone().cholesky() {
         Some(c) => c.solve(&b),
@@ -256,6 +253,16 @@ fn solve_scaled(s: &DMatrix<f64>, rhs: &DVector<f64>) -> Option<DVector<f64>> {
     };
     let out = x.component_mul(&d);
     out.iter().all(|v| v.is_finite()).then_some(out)
+}
+
+/// `D` with `D_ii = 1 / sqrt(S_ii)` (1 where that is not positive) and `D S D`, the matrix
+/// scaled to a unit diagonal.
+fn jacobi_scaled(s: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
+    let d: DVector<f64> = s
+        .diagonal()
+        .map(|v| if v > 0.0 { 1.0 / v.sqrt() } else { 1.0 });
+    let scaled = DMatrix::from_fn(s.nrows(), s.ncols(), |i, j| s[(i, j)] * d[i] * d[j]);
+    (d, scaled)
 }
 
 /// Covariance (over the residual variance) of the globals and each pose, undamped.
@@ -282,10 +289,7 @@ fn covariances(a: &DMatrix<f64>, blocks: &[ViewBlocks]) -> Result<Covariances, C
         s.clone()
     } else {
         // Inverted with the Jacobi scaling of `solve_scaled`: S^-1 = D (D S D)^-1 D.
-        let d: DVector<f64> = s
-            .diagonal()
-            .map(|v| if v > 0.0 { 1.0 / v.sqrt() } else { 1.0 });
-        let scaled = DMatrix::from_fn(s.nrows(), s.ncols(), |i, j| s[(i, j)] * d[i] * d[j]);
+        let (d, scaled) = jacobi_scaled(&s);
         let inv = scaled.cholesky().ok_or(singular)?.inverse();
         DMatrix::from_fn(s.nrows(), s.ncols(), |i, j| inv[(i, j)] * d[i] * d[j])
     };
