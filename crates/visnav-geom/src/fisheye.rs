@@ -17,7 +17,6 @@
 //! well-behaved towards 90 degrees off axis where the standard model's `r^6` term explodes.
 //! Only points in front of the camera (`Z > 0`) project, as in OpenCV.
 
-use crate::so3::matrix_from_rvec;
 use crate::{GeomError, Intrinsics};
 use nalgebra::{Matrix2, Matrix2x3, Point2, Point3, SMatrix, Vector3};
 use serde::{Deserialize, Serialize};
@@ -214,14 +213,7 @@ impl FisheyeModel {
         rvec: &Vector3<f64>,
         tvec: &Vector3<f64>,
     ) -> Result<Vec<Point2<f64>>, GeomError> {
-        if rvec.iter().chain(tvec.iter()).any(|v| !v.is_finite()) {
-            return Err(GeomError::NonFinite { what: "rvec/tvec" });
-        }
-        let r = matrix_from_rvec(rvec);
-        points_in_world
-            .iter()
-            .map(|p| self.project(&Point3::from(r * p.coords + tvec)))
-            .collect()
+        crate::project::project_posed(points_in_world, rvec, tvec, |p| self.project(p))
     }
 
     /// The normalized coordinates `(X/Z, Y/Z)` of the ray through a pixel, as

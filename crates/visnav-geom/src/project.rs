@@ -256,6 +256,26 @@ impl Intrinsics {
     }
 }
 
+/// `project` of each world point moved into the camera by `rvec`, `tvec` (OpenCV's
+/// `projectPoints` for any camera model); an error for a non-finite pose or the first point
+/// that does not project.
+pub(crate) fn project_posed(
+    points_in_world: &[Point3<f64>],
+    rvec: &Vector3<f64>,
+    tvec: &Vector3<f64>,
+    project: impl Fn(&Point3<f64>) -> Result<Point2<f64>, GeomError>,
+) -> Result<Vec<Point2<f64>>, GeomError> {
+    if rvec.iter().chain(tvec.iter()).any(|v| !v.is_finite()) {
+        return Err(GeomError::NonFinite { what: "rvec/tvec" });
+    }
+    // camera_from_world as a matrix straight from Rodrigues, as OpenCV does.
+    let r = matrix_from_rvec(rvec);
+    points_in_world
+        .iter()
+        .map(|p| project(&Point3::from(r * p.coords + tvec)))
+        .collect()
+}
+
 fn check_point(p: &Point3<f64>) -> Result<(), GeomError> {
     if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
         return Err(GeomError::NonFinite { what: "point" });
@@ -449,19 +469,7 @@ impl CameraModel {
         rvec: &Vector3<f64>,
         tvec: &Vector3<f64>,
     ) -> Result<Vec<Point2<f64>>, GeomError> {
-        if rvec.iter().chain(tvec.iter()).any(|v| !v.is_finite()) {
-            return Err(GeomError::NonFinite { what: "rvec/tvec" });
-        }
-        // camera_from_world as a matrix straight from Rodrigues, as OpenCV does.
-        let r = matrix_from_rvec(rvec);
-        let t = *tvec;
-        points_in_world
-            .iter()
-            .map(|p| {
-                let q = r * p.coords + t;
-                self.project(&Point3::from(q))
-            })
-            .collect()
+        project_posed(points_in_world, rvec, tvec, |p| self.project(p))
     }
 
     /// The camera matrix `K`.
