@@ -30,7 +30,7 @@ use visnav_geom::StereoRig;
 use visnav_image::ImageView;
 use visnav_pose::constellation::{
     LineConstellation, LineFitConfig, LineFix, MergedFitConfig, MergedLineFitter, SpotObservation,
-    StereoConfig, StereoLineLocalizer, StereoPoint, line::solve_line,
+    StereoConfig, StereoLineLocalizer, line::solve_line,
 };
 
 /// How a fix was obtained.
@@ -177,7 +177,7 @@ impl LanderLocalizer {
     pub fn new(rig: &StereoRig, line: LineConstellation) -> Result<Self> {
         let detector = || LedDetector::new(LedConfig::default()).context("LED detector config");
         let stereo = StereoConfig {
-            pixel_sigma_px: 0.05,
+            pixel_sigma_px: CONFIGURED_SIGMA_PX,
             ..StereoConfig::default()
         };
         Ok(Self {
@@ -207,48 +207,39 @@ impl LanderLocalizer {
     /// fix's covariance does not depend on its own residuals).
     fn learned(&mut self, mut fix: LineFix) -> LineFix {
         let points = &self.localizer.last_matches().points;
-        let spreads = |p: &StereoPoint| {
-            (
-                self.left_spread
-                    .get(p.left_index)
-                    .copied()
-                    .unwrap_or(f64::NAN),
-                self.right_spread
-                    .get(p.right_index)
-                    .copied()
-                    .unwrap_or(f64::NAN),
-            )
-        };
         // Each LED's point covariance was propagated with the configured noise in both
         // images: scaled to its two blobs' (depth, the dominant term, follows their sum),
-        // then the line's covariance again from them.
+        // then the line's covariance again from them. Each LED's residual and spread are kept
+        // for the update after (NaN, which the update ignores, where one is missing).
         let mut covs = [Matrix3::zeros(); 3];
         let mut leds = [Point3::origin(); 3];
+        let mut updates = [(f64::NAN, f64::NAN); 3];
         let mut all = true;
         for (i, &k) in fix.candidates.iter().enumerate() {
             let Some(p) = points.get(k) else {
                 all = false;
-                break;
+                continue;
             };
-            let (l, r) = spreads(p);
+            let l = self
+                .left_spread
+                .get(p.left_index)
+                .copied()
+                .unwrap_or(f64::NAN);
+            let r = self
+                .right_spread
+                .get(p.right_index)
+                .copied()
+                .unwrap_or(f64::NAN);
             let (sl, sr) = (self.noise.blob_sigma_px(l), self.noise.blob_sigma_px(r));
             let scale = (sl * sl + sr * sr) / (2.0 * CONFIGURED_SIGMA_PX * CONFIGURED_SIGMA_PX);
             covs[i] = p.covariance() * scale;
             leds[i] = Point3::from(fix.leds_in_left_m[i]);
+            updates[i] = (p.epipolar_residual_px, l + r);
         }
         if all && let Ok(sol) = solve_line(&self.line, &leds, &covs) {
             fix.covariance =
                 std::array::from_fn(|i| std::array::from_fn(|j| sol.covariance[(i, j)]));
         }
-        let updates: Vec<(f64, f64)> = fix
-            .candidates
-            .iter()
-            .filter_map(|&k| points.get(k))
-            .map(|p| {
-                let (l, r) = spreads(p);
-                (p.epipolar_residual_px, l + r)
-            })
-            .collect();
         for (residual, spread) in updates {
             self.noise.add(residual, spread);
         }
